@@ -1,0 +1,234 @@
+//! Blade section tables: the project's CSV format (see `resources/paper_blade.csv` for its header).
+
+use crate::beam::element::Section;
+use crate::error::SolverError;
+
+/// The built-in default blade of Section 5 (44.8 m, 10 t), calibrated to the paper's figures.
+pub const PAPER_BLADE_CSV: &str = include_str!("../../resources/paper_blade.csv");
+
+/// One row of a blade table: the section properties at radius `r` from the root.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Station {
+    /// Distance from the root along the blade axis x3, m.
+    pub r: f64,
+    /// Cross-section area A, m².
+    pub area: f64,
+    /// Principal moment I1' (edgewise stiffness E I1'), m⁴.
+    pub i1: f64,
+    /// Principal moment I2' (flapwise stiffness E I2'), m⁴.
+    pub i2: f64,
+    /// St. Venant torsion constant K, m⁴.
+    pub k: f64,
+    /// Pretwist φ, rad (from the tangential x2 axis towards +x1).
+    pub twist: f64,
+    /// Young's modulus, Pa.
+    pub e: f64,
+    /// Shear modulus, Pa.
+    pub g: f64,
+    /// Density, kg/m³.
+    pub rho: f64,
+}
+
+/// A uniform test blade: every station equal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UniformBlade {
+    pub length: f64,
+    pub area: f64,
+    pub i1: f64,
+    pub i2: f64,
+    pub k: f64,
+    /// Pretwist, rad (constant).
+    pub twist: f64,
+    pub e: f64,
+    pub g: f64,
+    pub rho: f64,
+}
+
+impl Default for UniformBlade {
+    /// A 40 m steel-like box of modest size; the tests override what they need.
+    fn default() -> Self {
+        UniformBlade { length: 40.0, area: 0.2, i1: 0.08, i2: 0.04, k: 0.05, twist: 0.0, e: 3e10, g: 3e10 / 2.6, rho: 2000.0 }
+    }
+}
+
+/// A blade: stations at increasing radii, linearly interpolated between.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BladeTable {
+    pub stations: Vec<Station>,
+}
+
+const COLUMNS: [&str; 9] = ["r_m", "area_m2", "i1_m4", "i2_m4", "k_m4", "twist_deg", "e_pa", "g_pa", "rho_kgm3"];
+const OPTIONAL: [&str; 1] = ["chord_m"];
+
+impl BladeTable {
+    /// The built-in Section 5 blade.
+    pub fn paper() -> BladeTable {
+        BladeTable::parse(PAPER_BLADE_CSV, "paper_blade.csv").expect("the built-in blade table is valid")
+    }
+
+    /// A uniform blade with two stations.
+    pub fn uniform(u: &UniformBlade) -> Result<BladeTable, SolverError> {
+        let st = |r| Station { r, area: u.area, i1: u.i1, i2: u.i2, k: u.k, twist: u.twist, e: u.e, g: u.g, rho: u.rho };
+        let t = BladeTable { stations: vec![st(0.0), st(u.length)] };
+        t.check("uniform blade")?;
+        Ok(t)
+    }
+
+    /// Reads a table file; errors name the file, line and column.
+    pub fn from_file(path: &std::path::Path) -> Result<BladeTable, SolverError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| SolverError::Blade(format!("{name}: cannot read: {e}")))?;
+        BladeTable::parse(&text, &name)
+    }
+
+    /// Parses the CSV format. Lines starting with '#' and blank lines are skipped; the first other line
+    /// is the header. CRLF line endings are accepted.
+    pub fn parse(text: &str, name: &str) -> Result<BladeTable, SolverError> {
+        let err = |line: usize, msg: String| SolverError::Blade(format!("{name}:{line}: {msg}"));
+        let mut header: Option<(usize, Vec<usize>)> = None; // (column count, index of each required column)
+        let mut stations = Vec::new();
+        for (i, raw) in text.lines().enumerate() {
+            let lineno = i + 1;
+            let line = raw.trim_end_matches('\r').trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let cells: Vec<&str> = line.split(',').map(|c| c.trim()).collect();
+            match &header {
+                None => {
+                    for (c, cell) in cells.iter().enumerate() {
+                        if !COLUMNS.contains(cell) && !OPTIONAL.contains(cell) {
+                            return Err(err(lineno, format!("column {}: unknown column '{cell}' (expected {})", c + 1, COLUMNS.join(", "))));
+                        }
+                        if cells[..c].contains(cell) {
+                            return Err(err(lineno, format!("column {}: column '{cell}' appears twice", c + 1)));
+                        }
+                    }
+                    let mut idx = Vec::with_capacity(COLUMNS.len());
+                    for col in COLUMNS {
+                        match cells.iter().position(|c| *c == col) {
+                            Some(p) => idx.push(p),
+                            None => return Err(err(lineno, format!("missing column '{col}'"))),
+                        }
+                    }
+                    header = Some((cells.len(), idx));
+                }
+                Some((ncol, idx)) => {
+                    if cells.len() != *ncol {
+                        return Err(err(lineno, format!("{} cells, the header has {ncol}", cells.len())));
+                    }
+                    let mut v = [0.0; 9];
+                    for (k, &c) in idx.iter().enumerate() {
+                        let cell = cells[c];
+                        let x: f64 = cell.parse().map_err(|_| err(lineno, format!("column {} ({}): '{cell}' is not a number", c + 1, COLUMNS[k])))?;
+                        if !x.is_finite() {
+                            return Err(err(lineno, format!("column {} ({}): '{cell}' is not finite", c + 1, COLUMNS[k])));
+                        }
+                        // twist may be negative; every other property must be >= 0 (E, G, rho, A > 0).
+                        let positive_required = matches!(k, 1 | 6 | 7 | 8);
+                        if k != 5 && (x < 0.0 || (positive_required && x == 0.0)) {
+                            let what = if positive_required { "must be > 0" } else { "must be >= 0" };
+                            return Err(err(lineno, format!("column {} ({}): {cell} {what}", c + 1, COLUMNS[k])));
+                        }
+                        v[k] = x;
+                    }
+                    if let Some(prev) = stations.last() {
+                        let prev: &Station = prev;
+                        if v[0] <= prev.r {
+                            return Err(err(lineno, format!("column {} (r_m): radius {} is not greater than the previous {}", idx[0] + 1, v[0], prev.r)));
+                        }
+                    }
+                    stations.push(Station { r: v[0], area: v[1], i1: v[2], i2: v[3], k: v[4], twist: v[5].to_radians(), e: v[6], g: v[7], rho: v[8] });
+                }
+            }
+        }
+        if header.is_none() {
+            return Err(SolverError::Blade(format!("{name}: no header line")));
+        }
+        let t = BladeTable { stations };
+        t.check(name)?;
+        Ok(t)
+    }
+
+    fn check(&self, name: &str) -> Result<(), SolverError> {
+        if self.stations.len() < 2 {
+            return Err(SolverError::Blade(format!("{name}: {} station(s); at least two are needed", self.stations.len())));
+        }
+        if self.stations[0].r != 0.0 {
+            return Err(SolverError::Blade(format!("{name}: the first station must be at the root, r_m = 0 (found {})", self.stations[0].r)));
+        }
+        for s in &self.stations {
+            if !(s.i1 > 0.0 && s.i2 > 0.0 && s.k > 0.0) {
+                return Err(SolverError::Blade(format!("{name}: station r = {}: i1, i2 and k must be > 0", s.r)));
+            }
+        }
+        Ok(())
+    }
+
+    /// Blade length (radius of the last station), m.
+    pub fn length(&self) -> f64 {
+        self.stations.last().map_or(0.0, |s| s.r)
+    }
+
+    /// Section properties at radius `r`, linearly interpolated (clamped to the table's ends).
+    pub fn section_at(&self, r: f64) -> Section {
+        let s = &self.stations;
+        let j = s.partition_point(|st| st.r <= r).clamp(1, s.len() - 1);
+        let (a, b) = (&s[j - 1], &s[j]);
+        let t = ((r - a.r) / (b.r - a.r)).clamp(0.0, 1.0);
+        let l = |x: f64, y: f64| x + t * (y - x);
+        let (area, i1, i2, k, e, g, rho) = (l(a.area, b.area), l(a.i1, b.i1), l(a.i2, b.i2), l(a.k, b.k), l(a.e, b.e), l(a.g, b.g), l(a.rho, b.rho));
+        Section { mu: rho * area, ea: e * area, ei1: e * i1, ei2: e * i2, gk: g * k, twist: l(a.twist, b.twist), rho_ip: rho * (i1 + i2) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn expect_err(text: &str, needle: &str) {
+        match BladeTable::parse(text, "t.csv") {
+            Ok(_) => panic!("expected an error containing '{needle}'"),
+            Err(e) => {
+                let m = e.to_string();
+                assert!(m.contains(needle), "error '{m}' lacks '{needle}'");
+            }
+        }
+    }
+    const H: &str = "r_m,area_m2,i1_m4,i2_m4,k_m4,twist_deg,e_pa,g_pa,rho_kgm3\n";
+
+    #[test]
+    fn paper_blade_reads_and_has_its_length() {
+        let t = BladeTable::paper();
+        assert_eq!(t.stations.len(), 41);
+        assert_eq!(t.length(), 44.8);
+    }
+
+    #[test]
+    fn crlf_and_comments_are_accepted() {
+        let text = format!("# c\n{H}0,1,1,1,1,0,1,1,1\n2,1,1,1,1,0,1,1,1\n").replace('\n', "\r\n");
+        let t = BladeTable::parse(&text, "x").unwrap();
+        assert_eq!(t.stations.len(), 2);
+    }
+
+    #[test]
+    fn malformed_tables_give_file_line_and_column() {
+        expect_err("r_m,area_m2\n0,1\n", "t.csv:1: missing column 'i1_m4'");
+        expect_err(&format!("{}", H.replace("rho_kgm3", "rho_kgm3,foo")), "t.csv:1: column 10: unknown column 'foo'");
+        expect_err(&format!("{H}0,1,1,1,1,0,1,1,1\n1,x,1,1,1,0,1,1,1\n"), "t.csv:3: column 2 (area_m2): 'x' is not a number");
+        expect_err(&format!("{H}0,1,1,1,1,0,1,1,1\n1,NaN,1,1,1,0,1,1,1\n"), "t.csv:3: column 2 (area_m2): 'NaN' is not finite");
+        expect_err(&format!("{H}0,1,1,1,1,0,1,1,1\n1,1,-1,1,1,0,1,1,1\n"), "t.csv:3: column 3 (i1_m4): -1 must be >= 0");
+        expect_err(&format!("{H}0,1,1,1,1,0,1,1,1\n0,1,1,1,1,0,1,1,1\n"), "t.csv:3: column 1 (r_m): radius 0 is not greater than the previous 0");
+        expect_err(&format!("{H}0,1,1,1,1,0,1,1,1\n"), "at least two are needed");
+        expect_err(&format!("{H}0,1,1,1,1,0,1,1,1\n1,1,1,1\n"), "t.csv:3: 4 cells, the header has 9");
+    }
+
+    #[test]
+    fn interpolation_is_linear_between_stations() {
+        let t = BladeTable::paper();
+        let (a, b) = (&t.stations[0], &t.stations[1]);
+        let s = t.section_at(0.5 * (a.r + b.r));
+        let mu = 0.5 * (a.rho * a.area + b.rho * b.area);
+        assert!((s.mu - mu).abs() < 1e-12 * mu);
+    }
+}

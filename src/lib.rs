@@ -1,0 +1,14 @@
+//! flexblade: a flexible wind-turbine-blade solver after Holm-Jørgensen & Nielsen,
+//! "A component mode synthesis algorithm for multibody dynamics of wind turbines",
+//! shipped as an FMI 2.0 co-simulation FMU.
+//!
+//! The numerics (`beam`, `frame`, `substructure`, `assembly`, `newmark`, `scene`) never see FMI;
+//! `fmi2` only marshals, checks the calling sequence and maps errors.
+
+pub mod beam;
+pub mod error;
+pub mod fmi2;
+pub mod scene;
+
+pub use error::SolverError;
+pub use scene::{Inputs, Outputs, Scene, SceneConfig};

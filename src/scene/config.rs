@@ -1,0 +1,207 @@
+//! The configuration of a simulation scene. `SceneConfig::default()` is the paper's Section 5 example.
+
+use crate::error::SolverError;
+
+/// How the blade root is held (Section 5 uses the hinge).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RootJoint {
+    /// Five constraints: root position fixed, rotation free about the fixed x̄1 axis (Section 5).
+    Hinge = 1,
+    /// Six constraints: position and rotation fixed.
+    Clamped = 2,
+    /// Hinge plus a rheonomic rotation about x̄1 at a prescribed rotor speed (`Inputs::rotor_speed_in`).
+    PrescribedSpeed = 3,
+}
+
+impl RootJoint {
+    pub fn from_code(code: i64) -> Result<Self, SolverError> {
+        match code {
+            1 => Ok(RootJoint::Hinge),
+            2 => Ok(RootJoint::Clamped),
+            3 => Ok(RootJoint::PrescribedSpeed),
+            _ => Err(SolverError::param("root_joint", format!("{code} is not one of 1 (hinge), 2 (clamped), 3 (prescribed rotor speed)"))),
+        }
+    }
+}
+
+/// Where the blade's section table comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BladeSource {
+    /// The built-in default blade of Section 5 (`resources/paper_blade.csv`).
+    Paper,
+    /// A blade table file on disk (the project's CSV format).
+    File(std::path::PathBuf),
+    /// A table given as text, with a name used in error messages.
+    Text { name: String, text: String },
+    /// A uniform test blade.
+    Uniform(crate::beam::table::UniformBlade),
+}
+
+/// The load of Eq. 55, with every constant a parameter (defaults as in Section 5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SceneLoad {
+    /// Edgewise speed-up amplitude, N (negative, so that ω1 > 0). (default: -3.5e4)
+    pub p0: f64,
+    /// Flapwise load along x̄1, N. (default: 1.5e5)
+    pub p1: f64,
+    /// Relative harmonic amplitude, in [0, 1]. (default: 0.1)
+    pub p: f64,
+    /// End of the speed-up, s. (default: 10)
+    pub t1: f64,
+    /// End of the flap-load ramp, s. (default: 20)
+    pub t2: f64,
+    /// Nominal rotor speed and harmonic frequency, rad/s. (default: 1.6)
+    pub omega_n: f64,
+}
+
+impl Default for SceneLoad {
+    fn default() -> Self {
+        SceneLoad { p0: -3.5e4, p1: 1.5e5, p: 0.1, t1: 10.0, t2: 20.0, omega_n: 1.6 }
+    }
+}
+
+/// A configured simulation. Every field is documented with its default.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneConfig {
+    /// The blade table. (default: the paper blade)
+    pub blade: BladeSource,
+    /// Root joint. (default: hinge)
+    pub root_joint: RootJoint,
+    /// Number of substructures along the blade, ≥ 1. (default: 2)
+    pub substructures: usize,
+    /// Elements per substructure, ≥ 1. (default: 10)
+    pub elements: usize,
+    /// Newmark numerical damping α in [0, 0.5] (Eq. 39). (default: 0.08)
+    pub alpha: f64,
+    /// Largest internal time step, s, > 0. (default: 0.02)
+    pub dt: f64,
+    /// Relative Newton tolerance on residual and increment, > 0. (default: 1e-8)
+    pub newton_tol: f64,
+    /// Newton iteration cap per step (frame updates included), ≥ 1. (default: 30)
+    pub max_iterations: usize,
+    /// Stiffness-proportional damping ratio at `damping_omega`, in [0, 1). (default: 0)
+    pub damping_ratio: f64,
+    /// Reference circular frequency of the damping ratio, rad/s, > 0. (default: 5.15)
+    pub damping_omega: f64,
+    /// Gravity, fixed-frame components, m/s². (default: 0)
+    pub gravity: [f64; 3],
+    /// Apply the Section 5 load of Eq. 55. (default: true)
+    pub scene_load: bool,
+    /// The Eq. 55 constants.
+    pub load: SceneLoad,
+    /// Radius of the scene load and of `F_ext`, m from the root along the blade. (default: 29.12)
+    pub load_radius: f64,
+    /// Update the moving frames (Eqs. 41-54). (default: true)
+    pub update_frames: bool,
+    /// Update a frame only when |u_A| or |u_B| exceeds this, m; 0 updates every step. (default: 0)
+    pub frame_update_tol: f64,
+    /// Include the centrifugal geometric stiffness Kg of Eq. 9. (default: true)
+    pub geometric_stiffness: bool,
+    /// Initial rotor speed about x̄1, rad/s. (default: 0)
+    pub rotor_speed0: f64,
+    /// Initial rotor azimuth about x̄1, rad. (default: 0)
+    pub azimuth0: f64,
+}
+
+impl Default for SceneConfig {
+    fn default() -> Self {
+        SceneConfig {
+            blade: BladeSource::Paper,
+            root_joint: RootJoint::Hinge,
+            substructures: 2,
+            elements: 10,
+            alpha: 0.08,
+            dt: 0.02,
+            newton_tol: 1e-8,
+            max_iterations: 30,
+            damping_ratio: 0.0,
+            damping_omega: 5.15,
+            gravity: [0.0; 3],
+            scene_load: true,
+            load: SceneLoad::default(),
+            load_radius: 29.12,
+            update_frames: true,
+            frame_update_tol: 0.0,
+            geometric_stiffness: true,
+            rotor_speed0: 0.0,
+            azimuth0: 0.0,
+        }
+    }
+}
+
+fn finite(name: &str, v: f64) -> Result<(), SolverError> {
+    if v.is_finite() { Ok(()) } else { Err(SolverError::param(name, format!("{v} is not a finite number"))) }
+}
+
+impl SceneConfig {
+    /// Checks every parameter against its range (the blade's own checks happen when it is read).
+    pub fn validate(&self) -> Result<(), SolverError> {
+        if self.substructures < 1 {
+            return Err(SolverError::param("substructures", "must be at least 1"));
+        }
+        if self.elements < 1 {
+            return Err(SolverError::param("elements", "must be at least 1 per substructure"));
+        }
+        finite("alpha", self.alpha)?;
+        if !(0.0..=0.5).contains(&self.alpha) {
+            return Err(SolverError::param("alpha", format!("{} is outside [0, 0.5]", self.alpha)));
+        }
+        finite("dt", self.dt)?;
+        if self.dt <= 0.0 {
+            return Err(SolverError::param("dt", format!("{} must be > 0 s", self.dt)));
+        }
+        finite("newton_tol", self.newton_tol)?;
+        if self.newton_tol <= 0.0 {
+            return Err(SolverError::param("newton_tol", format!("{} must be > 0", self.newton_tol)));
+        }
+        if self.max_iterations < 1 {
+            return Err(SolverError::param("max_iterations", "must be at least 1"));
+        }
+        finite("damping_ratio", self.damping_ratio)?;
+        if !(0.0..1.0).contains(&self.damping_ratio) {
+            return Err(SolverError::param("damping_ratio", format!("{} is outside [0, 1)", self.damping_ratio)));
+        }
+        finite("damping_omega", self.damping_omega)?;
+        if self.damping_omega <= 0.0 {
+            return Err(SolverError::param("damping_omega", format!("{} must be > 0 rad/s", self.damping_omega)));
+        }
+        for (i, g) in self.gravity.iter().enumerate() {
+            finite(&format!("gravity.x{}", i + 1), *g)?;
+        }
+        let l = &self.load;
+        finite("P0", l.p0)?;
+        finite("P1", l.p1)?;
+        finite("p", l.p)?;
+        finite("t1", l.t1)?;
+        finite("t2", l.t2)?;
+        finite("Omega_n", l.omega_n)?;
+        if !(0.0..=1.0).contains(&l.p) {
+            return Err(SolverError::param("p", format!("{} is outside [0, 1]", l.p)));
+        }
+        if l.t1 <= 0.0 {
+            return Err(SolverError::param("t1", format!("{} must be > 0 s", l.t1)));
+        }
+        if l.t2 <= l.t1 {
+            return Err(SolverError::param("t2", format!("{} must be > t1 = {}", l.t2, l.t1)));
+        }
+        finite("load_radius", self.load_radius)?;
+        finite("frame_update_tol", self.frame_update_tol)?;
+        if self.frame_update_tol < 0.0 {
+            return Err(SolverError::param("frame_update_tol", format!("{} must be >= 0 m", self.frame_update_tol)));
+        }
+        finite("rotor_speed0", self.rotor_speed0)?;
+        finite("azimuth0", self.azimuth0)?;
+        Ok(())
+    }
+}
+
+/// Inputs held over a communication step (rotor speed is interpolated, see `Scene::advance`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inputs {
+    /// Fixed-frame point force at `load_radius`, N, added to the scene load.
+    pub f_ext: [f64; 3],
+    /// Torque on the blade root about +x̄1, N m (a generator torque is negative).
+    pub root_torque: f64,
+    /// Prescribed rotor speed, rad/s (root joint 3 only).
+    pub rotor_speed_in: f64,
+}

@@ -1,0 +1,57 @@
+//! What a scene reports after each step. Computing outputs reads the state and never changes it.
+
+/// Orientation and motion of one moving frame (the paper's Fig. 7).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FrameOutput {
+    /// Rotation pseudovector θ of the frame (Spurrier's algorithm, |θ| ≤ π), rad.
+    pub theta: [f64; 3],
+    /// Angular velocity, moving-frame components, rad/s.
+    pub omega: [f64; 3],
+    /// Angular acceleration, moving-frame components, rad/s².
+    pub alpha: [f64; 3],
+}
+
+/// Outputs of a scene at its current time.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Outputs {
+    /// Simulation time, s.
+    pub time: f64,
+    /// Global tip position, fixed frame, m.
+    pub tip: [f64; 3],
+    /// Tip deflection relative to the rigid blade, along the root frame's x1 (flapwise), m.
+    pub tip_flap: f64,
+    /// Tip deflection relative to the rigid blade, along the root frame's x2 (edgewise), m.
+    pub tip_edge: f64,
+    /// Force the blade exerts on the hub, fixed frame, N (the root displacement multipliers).
+    pub root_force: [f64; 3],
+    /// Moment the blade exerts on the hub about the root point, fixed frame, N m.
+    pub root_moment: [f64; 3],
+    /// Root bending moment about the root frame's x2 axis (flapwise bending), N m.
+    pub root_m_flap: f64,
+    /// Root bending moment about the root frame's x1 axis (edgewise bending), N m.
+    pub root_m_edge: f64,
+    /// Kinetic energy, J.
+    pub kinetic_energy: f64,
+    /// Elastic strain energy ½ yᵀ Ke y summed over substructures, J.
+    pub strain_energy: f64,
+    /// Work done by external loads since t = 0, J.
+    pub external_work: f64,
+    /// Work dissipated by structural damping C0 since t = 0, J.
+    pub damping_work: f64,
+    /// Angular momentum about x̄1, N m s.
+    pub angular_momentum: f64,
+    /// Rotor speed: hinge rotation rate about x̄1, rad/s.
+    pub rotor_speed: f64,
+    /// Rotor azimuth: hinge angle about x̄1, unwrapped, rad.
+    pub rotor_azimuth: f64,
+    /// Every moving frame, inner to outer.
+    pub frames: Vec<FrameOutput>,
+    /// Largest constraint residual after the last step, m (rotation constraints scaled by the blade length).
+    pub constraint_residual: f64,
+    /// Newton iterations of the last step (all substeps of the last `advance`).
+    pub newton_iterations: usize,
+    /// Frame updates of the last step (all substeps of the last `advance`).
+    pub frame_updates: usize,
+    /// Largest frame gap max(|u_A|, |u_B|) after the last step, m.
+    pub frame_gap: f64,
+}

@@ -8,7 +8,10 @@
 pub mod beam;
 pub mod error;
 pub mod fmi2;
+pub mod modal;
+pub mod profile;
 pub mod scene;
+pub mod substructure;
 
 pub use error::SolverError;
 pub use scene::{Inputs, Outputs, Scene, SceneConfig};

@@ -5,10 +5,14 @@
 //! The numerics (`beam`, `frame`, `substructure`, `assembly`, `newmark`, `scene`) never see FMI;
 //! `fmi2` only marshals, checks the calling sequence and maps errors.
 
+pub mod assembly;
 pub mod beam;
+pub mod dynamics;
 pub mod error;
 pub mod fmi2;
+pub mod frame;
 pub mod modal;
+pub mod newmark;
 pub mod profile;
 pub mod scene;
 pub mod substructure;

@@ -116,6 +116,10 @@ pub struct Substructure {
     pub m0: [Vec<f64>; 3],
     /// sv[p] = ∫ μ s3 N_p (the J0, J2 integrals of Eq. 11).
     pub sv: [Vec<f64>; 3],
+    /// ∫ ρ(I1'+I2') N_φ3: the torsional inertia's coupling to the frame's rotation about x3.
+    pub tors: Vec<f64>,
+    /// ∫ ρ(I1'+I2') dx3.
+    pub tors_total: f64,
     /// ∫ μ, ∫ μ s3, ∫ μ s3².
     pub mass_total: f64,
     pub first_moment: f64,
@@ -149,6 +153,8 @@ impl Substructure {
         let mut m0 = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         let mut sv = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         let (mut mass_total, mut first_moment, mut second_moment) = (0.0, 0.0, 0.0);
+        let mut tors = vec![0.0; n];
+        let mut tors_total = 0.0;
 
         // Centrifugal axial force at the outer end of each element (Ω = 1), from the tip inwards.
         let sections: Vec<_> = (0..elements).map(|e| table.section_at(r0 + (e as f64 + 0.5) * le)).collect();
@@ -176,6 +182,9 @@ impl Substructure {
                 s_skew[pair(p, q)].add_block(off, &(s[p][q] - s[q][p]));
             }
             mass.add_block(off, &m_e);
+            tors[off + 5] += 0.5 * sec.rho_ip * le;
+            tors[off + 11] += 0.5 * sec.rho_ip * le;
+            tors_total += sec.rho_ip * le;
             let b = radius(xa + le);
             let (mu, qe) = (sec.mu, q_end[e]);
             kg_unit.add_block(off, &element::geometric_stiffness(le, |xi| {
@@ -212,6 +221,8 @@ impl Substructure {
             s_skew,
             m0,
             sv,
+            tors,
+            tors_total,
             mass_total,
             first_moment,
             second_moment,
@@ -259,7 +270,13 @@ impl Substructure {
     /// Inertial load of Eq. 15 for the frame's a_c, ω, α (moving components) and gravity g
     /// (moving components): f = −M0ᵀ (a_c − g) − J̇0ᵀ + J2ᵀ, with
     /// −J̇0ᵀ + J2ᵀ = −Σ_p (α̃ + ω̃ω̃)_p3 ∫ μ s3 N_pᵀ. Adds into `f`.
+    ///
+    /// The torsional inertia added to M also feels the frame's angular acceleration about x3:
+    /// −α3 ∫ ρ(I1'+I2') N_φ3, so that ρ(I1'+I2')(α3 + φ̈3) is the same in any frame.
     pub fn add_inertial_load(&self, ac: &Vector3<f64>, w: &Vector3<f64>, al: &Vector3<f64>, g: &Vector3<f64>, f: &mut [f64]) {
+        for (fi, t) in f.iter_mut().zip(&self.tors) {
+            *fi -= al[2] * t;
+        }
         let a = skew(al) + skew(w) * skew(w);
         for p in 0..3 {
             let c_m0 = g[p] - ac[p];
@@ -275,8 +292,8 @@ impl Substructure {
         Vector3::new(dot(&self.m0[0], y), dot(&self.m0[1], y), self.first_moment + dot(&self.m0[2], y))
     }
 
-    /// Translational kinetic energy ½ ∫ μ |v|² with v = v_c + ω̃(s+u) + u̇ (Eq. 5), plus ½ ẏᵀ M_tors ẏ
-    /// (included in ½ ẏᵀ M ẏ), from the invariants alone.
+    /// Kinetic energy ½ ∫ μ |v|² with v = v_c + ω̃(s+u) + u̇ (Eq. 5), plus the torsional part
+    /// ½ ∫ ρ(I1'+I2') (ω3 + φ̇3)², from the invariants alone.
     pub fn kinetic_energy(&self, vc: &Vector3<f64>, w: &Vector3<f64>, y: &[f64], yd: &[f64]) -> f64 {
         let mx = self.first_moment_vec(y);
         let mud = Vector3::new(dot(&self.m0[0], yd), dot(&self.m0[1], yd), dot(&self.m0[2], yd));
@@ -300,11 +317,13 @@ impl Substructure {
                 }
             }
         }
-        let v2 = self.mass_total * vc.norm_squared() + 2.0 * vc.dot(&w.cross(&mx)) + 2.0 * vc.dot(&mud) - xwwx + 2.0 * wxu + self.mass.quad(yd, yd);
+        let tors = w[2] * w[2] * self.tors_total + 2.0 * w[2] * dot(&self.tors, yd);
+        let v2 = tors + self.mass_total * vc.norm_squared() + 2.0 * vc.dot(&w.cross(&mx)) + 2.0 * vc.dot(&mud) - xwwx + 2.0 * wxu + self.mass.quad(yd, yd);
         0.5 * v2
     }
 
-    /// Linear momentum ∫ μ v and angular momentum ∫ μ x × v about the frame origin, moving components.
+    /// Linear momentum ∫ μ v and angular momentum ∫ μ x × v (plus the torsional ∫ ρ(I1'+I2')(ω3 + φ̇3) e3)
+    /// about the frame origin, moving components.
     pub fn momenta(&self, vc: &Vector3<f64>, w: &Vector3<f64>, y: &[f64], yd: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
         let mx = self.first_moment_vec(y);
         let mud = Vector3::new(dot(&self.m0[0], yd), dot(&self.m0[1], yd), dot(&self.m0[2], yd));
@@ -329,7 +348,7 @@ impl Substructure {
         for (k, p, q) in [(0, 1, 2), (1, 2, 0), (2, 0, 1)] {
             uxud[k] = self.s_quad(p, q, y, yd) - self.s_quad(q, p, y, yd);
         }
-        let h = mx.cross(vc) + j * w + Vector3::z().cross(&svyd) + uxud;
+        let h = mx.cross(vc) + j * w + Vector3::z().cross(&svyd) + uxud + Vector3::new(0.0, 0.0, self.tors_total * w[2] + dot(&self.tors, yd));
         (p_lin, h)
     }
 }

@@ -6,33 +6,317 @@ pub mod outputs;
 pub use config::{BladeSource, Inputs, RootJoint, SceneConfig, SceneLoad};
 pub use outputs::{FrameOutput, Outputs};
 
+use crate::assembly::{End, Model, Partner, Row};
+use crate::beam::BladeTable;
+use crate::dynamics::{PointLoad, ScenePulse, Settings, State, StepInputs, System};
 use crate::error::SolverError;
+use crate::frame::{Frame, rodrigues, spurrier};
+use crate::newmark::Newmark;
+use crate::substructure::Substructure;
+use nalgebra::Vector3;
+
+/// Retries of a failed substep, each halving it.
+const MAX_HALVINGS: u32 = 4;
 
 /// A simulation scene. Cloning it is a complete FMU state.
 #[derive(Debug, Clone)]
 pub struct Scene {
     cfg: SceneConfig,
+    sys: System,
+    state: State,
+    table: BladeTable,
+    messages: Vec<String>,
+}
+
+/// Reads the blade table a configuration names.
+pub fn load_blade(src: &BladeSource) -> Result<BladeTable, SolverError> {
+    match src {
+        BladeSource::Paper => Ok(BladeTable::paper()),
+        BladeSource::File(p) => BladeTable::from_file(p),
+        BladeSource::Text { name, text } => BladeTable::parse(text, name),
+        BladeSource::Uniform(u) => BladeTable::uniform(u),
+    }
 }
 
 impl Scene {
     /// Builds the model and its initial state; every parameter is checked first.
     pub fn new(cfg: &SceneConfig) -> Result<Scene, SolverError> {
         cfg.validate()?;
-        todo!("scene construction")
+        let table = load_blade(&cfg.blade)?;
+        let length = table.length();
+        if !(0.0..=length).contains(&cfg.load_radius) {
+            return Err(SolverError::param("load_radius", format!("{} m is off the blade [0, {length}] m", cfg.load_radius)));
+        }
+        let (nb, ne) = (cfg.substructures, cfg.elements);
+        let ls = length / nb as f64;
+        let le = ls / ne as f64;
+        let damping = 2.0 * cfg.damping_ratio / cfg.damping_omega;
+        let hub = 0.0;
+        // Build outer to inner, so that each substructure knows the centrifugal pull of the blade outboard.
+        let mut bodies = Vec::with_capacity(nb);
+        let mut q_out = 0.0;
+        for k in (0..nb).rev() {
+            let r0 = k as f64 * ls;
+            bodies.push(Substructure::fe(&table, r0, ne, le, q_out, hub, damping));
+            q_out = Substructure::q3_at_root(&table, r0, ne, le, q_out, hub);
+        }
+        bodies.reverse();
+
+        let root = End { body: 0, at_b: false };
+        let mut rows: Vec<Row> = (0..3).map(|k| Row::Position { a: root, b: None, k }).collect();
+        let (e1, e2, e3) = (Vector3::x(), Vector3::y(), Vector3::z());
+        rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e2) });
+        rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e3) });
+        if cfg.root_joint != RootJoint::Hinge {
+            rows.push(Row::Orientation { a: root, na: e2, b: Partner::SpinningHub });
+        }
+        for k in 0..nb - 1 {
+            let (a, b) = (End { body: k, at_b: true }, End { body: k + 1, at_b: false });
+            rows.extend((0..3).map(|c| Row::Position { a, b: Some(b), k: c }));
+            rows.push(Row::Orientation { a, na: e2, b: Partner::Body(b, e3) });
+            rows.push(Row::Orientation { a, na: e3, b: Partner::Body(b, e1) });
+            rows.push(Row::Orientation { a, na: e1, b: Partner::Body(b, e2) });
+        }
+        let model = Model::new(bodies, rows);
+
+        // The load point: the substructure holding load_radius (the inner one at an interface).
+        let kb = ((cfg.load_radius / ls).ceil() as usize).clamp(1, nb) - 1;
+        let s3 = cfg.load_radius - kb as f64 * ls;
+        let load_point = PointLoad { body: kb, observer: model.bodies[kb].mesh.observer(s3), s3 };
+        let l = &cfg.load;
+        let pulse = cfg.scene_load.then_some(ScenePulse { p0: l.p0, p1: l.p1, p: l.p, t1: l.t1, t2: l.t2, omega_n: l.omega_n });
+        let mass: f64 = model.bodies.iter().map(|b| b.mass_total).sum();
+        let settings = Settings {
+            newmark: Newmark::new(cfg.alpha),
+            newton_tol: cfg.newton_tol,
+            max_iterations: cfg.max_iterations,
+            update_frames: cfg.update_frames,
+            frame_update_tol: cfg.frame_update_tol,
+            frame_gap_tol: 1e-6,
+            geometric_stiffness: cfg.geometric_stiffness,
+            gravity: Vector3::from(cfg.gravity),
+            length,
+            force_scale: mass * 1e-3,
+        };
+
+        // Initial frames: rigidly rotated by azimuth0 and spinning at rotor_speed0 about x̄1.
+        let r = rodrigues(&Vector3::new(cfg.azimuth0, 0.0, 0.0));
+        let w = Vector3::new(cfg.rotor_speed0, 0.0, 0.0);
+        let frames: Vec<Frame> = model
+            .bodies
+            .iter()
+            .map(|b| {
+                let xc = r * Vector3::new(0.0, 0.0, b.root_radius);
+                Frame { xc, vc: w.cross(&xc), ac: w.cross(&w.cross(&xc)), r, omega: w, alpha: Vector3::zeros() }
+            })
+            .collect();
+        let (n, nc) = (model.n_dof(), model.n_constraints());
+        let mut state = State {
+            t: 0.0,
+            frames,
+            z: vec![0.0; n],
+            zd: vec![0.0; n],
+            zdd: vec![0.0; n],
+            lam: vec![0.0; nc],
+            psi: cfg.azimuth0,
+            psi_rate: if cfg.root_joint == RootJoint::PrescribedSpeed { cfg.rotor_speed0 } else { 0.0 },
+            work_ext: 0.0,
+            work_damp: 0.0,
+            power_ext: 0.0,
+            power_damp: 0.0,
+            azimuth: cfg.azimuth0,
+            iterations: 0,
+            updates: 0,
+            residual: 0.0,
+            gap: 0.0,
+        };
+        let mut sys = System::new(model, settings, load_point, pulse);
+        sys.initialize(&mut state, &StepInputs::default())?;
+        let messages = vec![format!(
+            "flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg",
+            mass
+        )];
+        Ok(Scene { cfg: cfg.clone(), sys, state, table, messages })
     }
-    pub fn config(&self) -> &SceneConfig { &self.cfg }
-    pub fn time(&self) -> f64 { todo!() }
+
+    pub fn config(&self) -> &SceneConfig {
+        &self.cfg
+    }
+    pub fn blade(&self) -> &BladeTable {
+        &self.table
+    }
+    pub fn system(&self) -> &System {
+        &self.sys
+    }
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+    pub fn time(&self) -> f64 {
+        self.state.t
+    }
     /// Number of generalized coordinates integrated, without the multipliers.
-    pub fn n_dof(&self) -> usize { todo!() }
+    pub fn n_dof(&self) -> usize {
+        self.sys.model.n_dof()
+    }
+
+    /// Replaces the body coordinates (for prescribing initial conditions in tests and examples);
+    /// accelerations and multipliers are made consistent again.
+    pub fn set_initial_coordinates(&mut self, z: &[f64], zd: &[f64]) -> Result<(), SolverError> {
+        if z.len() != self.n_dof() || zd.len() != self.n_dof() {
+            return Err(SolverError::param("initial coordinates", format!("need {} values", self.n_dof())));
+        }
+        self.state.z.copy_from_slice(z);
+        self.state.zd.copy_from_slice(zd);
+        self.sys.initialize(&mut self.state, &StepInputs::default())
+    }
+
     /// Advances by `h` > 0 in ceil(h/dt − 1e-9) equal substeps, landing exactly on time() + h.
     /// Forces and torque are held over the step; the prescribed rotor speed goes linearly from
-    /// its previous value to `inputs.rotor_speed_in`. On error the scene is left unchanged.
-    pub fn advance(&mut self, _h: f64, _inputs: &Inputs) -> Result<(), SolverError> { todo!() }
-    pub fn outputs(&self) -> Outputs { todo!() }
+    /// its previous value to `inputs.rotor_speed_in`. A failed substep is retried as halves (up to
+    /// 16ths). On error the scene is left unchanged.
+    pub fn advance(&mut self, h: f64, inputs: &Inputs) -> Result<(), SolverError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(SolverError::param("communication step", format!("{h} must be a finite number > 0")));
+        }
+        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in)] {
+            if !v.is_finite() {
+                return Err(SolverError::param(name, format!("input {v} is not finite")));
+            }
+        }
+        let n = ((h / self.cfg.dt) - 1e-9).ceil().max(1.0) as usize;
+        let t0 = self.state.t;
+        let driven = self.cfg.root_joint == RootJoint::PrescribedSpeed;
+        let rate0 = self.state.psi_rate;
+        let rate1 = if driven { inputs.rotor_speed_in } else { 0.0 };
+        let mut s = self.state.clone();
+        let (mut iters, mut updates) = (0, 0);
+        for k in 0..n {
+            let t_end = if k + 1 == n { t0 + h } else { t0 + h * (k + 1) as f64 / n as f64 };
+            let frac = |t: f64| (t - t0) / h;
+            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t) };
+            s = self.substep(&s, t_end, &si, 0)?;
+            iters += s.iterations;
+            updates += s.updates;
+        }
+        s.iterations = iters;
+        s.updates = updates;
+        self.update_azimuth(&mut s);
+        self.state = s;
+        Ok(())
+    }
+
+    /// One substep, retried as two halves on failure.
+    fn substep(&mut self, s: &State, t_end: f64, inputs: &dyn Fn(f64) -> StepInputs, depth: u32) -> Result<State, SolverError> {
+        match self.sys.step(s, t_end, &inputs(t_end)) {
+            Ok(n) => Ok(n),
+            Err(e) if depth >= MAX_HALVINGS => Err(e),
+            Err(e) => {
+                let mid = 0.5 * (s.t + t_end);
+                let first = self.substep(s, mid, inputs, depth + 1);
+                match first.and_then(|m| self.substep(&m, t_end, inputs, depth + 1).map(|n| (m, n))) {
+                    Ok((m, mut n)) => {
+                        n.iterations += m.iterations;
+                        n.updates += m.updates;
+                        if depth == 0 {
+                            self.messages.push(format!("step to t = {t_end:.6} s retried in smaller substeps after: {e}"));
+                        }
+                        Ok(n)
+                    }
+                    Err(e2) => Err(e2),
+                }
+            }
+        }
+    }
+
+    /// Root node triad R* = R exp(φ̃_A) of the innermost substructure.
+    fn root_triad(&self, s: &State) -> nalgebra::Matrix3<f64> {
+        let b = &self.sys.model.bodies[0];
+        let m = self.sys.motion(0, &b.node_a, 0.0, s);
+        s.frames[0].point_rotation(&m).0
+    }
+
+    fn update_azimuth(&self, s: &mut State) {
+        let q = self.root_triad(s);
+        let e2 = q.column(1);
+        let a = e2[2].atan2(e2[1]);
+        let prev = s.azimuth;
+        let mut d = a - prev.rem_euclid(2.0 * std::f64::consts::PI);
+        d = (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+        s.azimuth = prev + d;
+    }
+
+    pub fn outputs(&self) -> Outputs {
+        let s = &self.state;
+        let m = &self.sys.model;
+        let nb = m.bodies.len();
+        let last = nb - 1;
+        let lb = &m.bodies[last];
+        let tip_m = self.sys.motion(last, &lb.node_b, lb.length, s);
+        let (tip, _, _) = s.frames[last].point_kinematics(&tip_m);
+        let b0 = &m.bodies[0];
+        let root_m = self.sys.motion(0, &b0.node_a, 0.0, s);
+        let (root_p, _, _) = s.frames[0].point_kinematics(&root_m);
+        let (q, wroot, _) = s.frames[0].point_rotation(&root_m);
+        let length = self.table.length();
+        let d = tip - (root_p + q.column(2) * length);
+        let mut force = Vector3::zeros();
+        let mut moment = Vector3::zeros();
+        for (i, row) in m.rows.iter().enumerate() {
+            match row {
+                Row::Position { b: None, k, .. } => force[*k] = s.lam[i],
+                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi),
+                _ => {}
+            }
+        }
+        let (mut ke, mut se, mut h1) = (0.0, 0.0, 0.0);
+        for (k, b) in m.bodies.iter().enumerate() {
+            let f = &s.frames[k];
+            let (y, yd) = (m.body_slice(k, &s.z), m.body_slice(k, &s.zd));
+            let vl = f.r.transpose() * f.vc;
+            ke += b.kinetic_energy(&vl, &f.omega, y, yd);
+            se += 0.5 * b.ke.quad(y, y);
+            let (p, h) = b.momenta(&vl, &f.omega, y, yd);
+            h1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
+        }
+        let frames = s.frames.iter().map(|f| FrameOutput { theta: spurrier(&f.r).into(), omega: f.omega.into(), alpha: f.alpha.into() }).collect();
+        Outputs {
+            time: s.t,
+            tip: tip.into(),
+            tip_flap: d.dot(&q.column(0)),
+            tip_edge: d.dot(&q.column(1)),
+            root_force: force.into(),
+            root_moment: moment.into(),
+            root_m_flap: moment.dot(&q.column(1)),
+            root_m_edge: -moment.dot(&q.column(0)),
+            kinetic_energy: ke,
+            strain_energy: se,
+            external_work: s.work_ext,
+            damping_work: s.work_damp,
+            angular_momentum: h1,
+            rotor_speed: wroot[0],
+            rotor_azimuth: s.azimuth,
+            frames,
+            constraint_residual: s.residual,
+            newton_iterations: s.iterations,
+            frame_updates: s.updates,
+            frame_gap: s.gap,
+        }
+    }
+
     /// The complete dynamic state as numbers (for FMU state serialization).
-    pub fn state_vector(&self) -> Vec<f64> { todo!() }
+    pub fn state_vector(&self) -> Vec<f64> {
+        self.state.to_vec()
+    }
+
     /// Restores a state produced by `state_vector` of a scene with the same configuration.
-    pub fn set_state_vector(&mut self, _v: &[f64]) -> Result<(), SolverError> { todo!() }
+    pub fn set_state_vector(&mut self, v: &[f64]) -> Result<(), SolverError> {
+        let m = &self.sys.model;
+        self.state = State::from_vec(v, m.bodies.len(), m.n_dof(), m.n_constraints()).map_err(SolverError::State)?;
+        Ok(())
+    }
+
     /// Takes the informational messages gathered since the last call (for the importer's logger).
-    pub fn take_messages(&mut self) -> Vec<String> { Vec::new() }
+    pub fn take_messages(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.messages)
+    }
 }

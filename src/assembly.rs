@@ -1,0 +1,197 @@
+//! The global system: substructures joined, and the root held, by displacement and rotation
+//! constraints with Lagrange multipliers (Eqs. 16-21, 32-33).
+
+use crate::frame::Frame;
+use crate::profile::ProfileMatrix;
+use crate::substructure::{Observer, Substructure};
+use nalgebra::Vector3;
+
+/// A boundary node of a substructure: A (s3 = 0) or B (s3 = length).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct End {
+    pub body: usize,
+    pub at_b: bool,
+}
+
+/// What the second vector of a rotation constraint (Eq. 18) is attached to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Partner {
+    /// A body vector n (frame components of the undeformed triad) at a boundary node.
+    Body(End, Vector3<f64>),
+    /// A fixed vector of the hub, fixed-frame components.
+    Hub(Vector3<f64>),
+    /// The hub's x3 axis rotated by the prescribed angle ψ about x̄1: (0, −sin ψ, cos ψ).
+    SpinningHub,
+}
+
+/// One scalar constraint row.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Row {
+    /// Component k of x̄(a) − x̄(b) (Eq. 16); without b, x̄(a) minus the hub point (the origin).
+    Position { a: End, b: Option<End>, k: usize },
+    /// (R_a* n_a)ᵀ m = 0 (Eqs. 18-19), with R* = R (I + φ̃) at the node (Eq. 17).
+    Orientation { a: End, na: Vector3<f64>, b: Partner },
+}
+
+/// The motion needed by the constraints, read from the state.
+pub struct NodeValues {
+    pub u: Vector3<f64>,
+    pub phi: Vector3<f64>,
+}
+
+/// One constraint row evaluated: value and gradient (with respect to u and φ) at one or two nodes.
+pub struct RowEval {
+    pub value: f64,
+    pub grads: [(Option<End>, [f64; 6]); 2],
+}
+
+impl Row {
+    /// True for rows whose multiplier is a force (the others are moments).
+    pub fn is_position(&self) -> bool {
+        matches!(self, Row::Position { .. })
+    }
+}
+
+/// The substructures, their place in the global coordinate vector and the constraint rows.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub bodies: Vec<Substructure>,
+    /// Offset of each body's coordinates in the global vector; offsets[nb] = number of body DOF.
+    pub offsets: Vec<usize>,
+    pub rows: Vec<Row>,
+}
+
+impl Model {
+    pub fn new(bodies: Vec<Substructure>, rows: Vec<Row>) -> Self {
+        let mut offsets = vec![0];
+        for b in &bodies {
+            offsets.push(offsets.last().unwrap() + b.n);
+        }
+        Model { bodies, offsets, rows }
+    }
+
+    pub fn n_dof(&self) -> usize {
+        *self.offsets.last().unwrap()
+    }
+
+    pub fn n_constraints(&self) -> usize {
+        self.rows.len()
+    }
+
+    pub fn observer(&self, e: End) -> &Observer {
+        let b = &self.bodies[e.body];
+        if e.at_b { &b.node_b } else { &b.node_a }
+    }
+
+    pub fn body_slice<'a>(&self, k: usize, z: &'a [f64]) -> &'a [f64] {
+        &z[self.offsets[k]..self.offsets[k + 1]]
+    }
+
+    /// Node displacement and rotation (frame components) of a boundary node.
+    pub fn node_values(&self, e: End, z: &[f64]) -> NodeValues {
+        let o = self.observer(e);
+        let y = self.body_slice(e.body, z);
+        NodeValues { u: o.displacement(y), phi: o.rotation(y) }
+    }
+
+    /// Fixed-frame position x̄_c + R (s + u) of a boundary node (Eq. 2).
+    pub fn node_position(&self, e: End, frames: &[Frame], z: &[f64]) -> Vector3<f64> {
+        let f = &frames[e.body];
+        let s = Vector3::new(0.0, 0.0, if e.at_b { self.bodies[e.body].length } else { 0.0 });
+        f.xc + f.r * (s + self.node_values(e, z).u)
+    }
+
+    /// R* n of Eq. 17, linearized: R (n + φ × n).
+    fn node_vector(&self, e: End, n: &Vector3<f64>, frames: &[Frame], z: &[f64]) -> Vector3<f64> {
+        let phi = self.node_values(e, z).phi;
+        frames[e.body].r * (n + phi.cross(n))
+    }
+
+    fn partner_vector(&self, p: &Partner, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
+        match p {
+            Partner::Body(e, n) => self.node_vector(*e, n, frames, z),
+            Partner::Hub(m) => *m,
+            Partner::SpinningHub => Vector3::new(0.0, -psi.sin(), psi.cos()),
+        }
+    }
+
+    /// Value and gradient of constraint row `i` (Eqs. 16, 19) for frames, coordinates z and hub angle ψ.
+    pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], psi: f64) -> RowEval {
+        match &self.rows[i] {
+            Row::Position { a, b, k } => {
+                let mut value = self.node_position(*a, frames, z)[*k];
+                let ra = frames[a.body].r;
+                let ga = [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], 0.0, 0.0, 0.0];
+                let gb = match b {
+                    Some(b) => {
+                        value -= self.node_position(*b, frames, z)[*k];
+                        let rb = frames[b.body].r;
+                        (Some(*b), [-rb[(*k, 0)], -rb[(*k, 1)], -rb[(*k, 2)], 0.0, 0.0, 0.0])
+                    }
+                    None => (None, [0.0; 6]),
+                };
+                RowEval { value, grads: [(Some(*a), ga), gb] }
+            }
+            Row::Orientation { a, na, b } => {
+                let va = self.node_vector(*a, na, frames, z);
+                let m = self.partner_vector(b, frames, z, psi);
+                let ca = na.cross(&(frames[a.body].r.transpose() * m));
+                let ga = [0.0, 0.0, 0.0, ca[0], ca[1], ca[2]];
+                let gb = match b {
+                    Partner::Body(e, nb) => {
+                        let cb = nb.cross(&(frames[e.body].r.transpose() * va));
+                        (Some(*e), [0.0, 0.0, 0.0, cb[0], cb[1], cb[2]])
+                    }
+                    _ => (None, [0.0; 6]),
+                };
+                RowEval { value: va.dot(&m), grads: [(Some(*a), ga), gb] }
+            }
+        }
+    }
+
+    /// Moment on the hub of the multiplier λ of an orientation row against the hub: λ (R* n × m).
+    pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
+        match &self.rows[i] {
+            Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
+                let va = self.node_vector(*a, na, frames, z);
+                va.cross(&self.partner_vector(b, frames, z, psi)) * lambda
+            }
+            _ => Vector3::zeros(),
+        }
+    }
+}
+
+/// The frame-dependent matrices of one body: C = C0 + 2G (Eq. 14) and K = Ke + Ġ + D + Kg.
+#[derive(Debug, Clone)]
+pub struct BodyMatrices {
+    pub c: ProfileMatrix,
+    pub k: ProfileMatrix,
+}
+
+impl BodyMatrices {
+    pub fn new(b: &Substructure) -> Self {
+        BodyMatrices { c: b.mass.clone(), k: b.mass.clone() }
+    }
+
+    /// Forms C and K for the frame's ω, α; the geometric stiffness uses Ω² = ω1² + ω2² (Eq. 9).
+    pub fn form(&mut self, b: &Substructure, f: &Frame, geometric_stiffness: bool) {
+        let g = Substructure::gyroscopic_terms(&f.omega);
+        self.c.set_lincomb(&[(1.0, &b.c0), (2.0 * g[0], &b.s_skew[0]), (2.0 * g[1], &b.s_skew[1]), (2.0 * g[2], &b.s_skew[2])]);
+        let gd = Substructure::gyroscopic_terms(&f.alpha);
+        let (d, s) = Substructure::centrifugal_softening_terms(&f.omega);
+        let om2 = if geometric_stiffness { f.omega[0].powi(2) + f.omega[1].powi(2) } else { 0.0 };
+        self.k.set_lincomb(&[
+            (1.0, &b.ke),
+            (om2, &b.kg_unit),
+            (gd[0], &b.s_skew[0]),
+            (gd[1], &b.s_skew[1]),
+            (gd[2], &b.s_skew[2]),
+            (d[0], &b.s_diag[0]),
+            (d[1], &b.s_diag[1]),
+            (d[2], &b.s_diag[2]),
+            (s[0], &b.s_sym[0]),
+            (s[1], &b.s_sym[1]),
+            (s[2], &b.s_sym[2]),
+        ]);
+    }
+}

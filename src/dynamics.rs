@@ -1,0 +1,463 @@
+//! One time step of the constrained multibody system: Newmark prediction and Newton iteration
+//! together with the moving-frame updates (Section 4).
+
+use crate::assembly::{BodyMatrices, End, Model};
+use crate::error::SolverError;
+use crate::frame::{Frame, NodeMotion};
+use crate::newmark::Newmark;
+use crate::substructure::{Observer, dot};
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use nalgebra::Vector3;
+
+/// Integration and iteration settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub newmark: Newmark,
+    /// Relative tolerance on the Newton increments; constraints are held to this times the blade length.
+    pub newton_tol: f64,
+    pub max_iterations: usize,
+    pub update_frames: bool,
+    /// Update a frame only when its gap exceeds this, m; 0 updates every step.
+    pub frame_update_tol: f64,
+    /// With updates every step, the frames are iterated until each gap is below this times its
+    /// substructure length.
+    pub frame_gap_tol: f64,
+    pub geometric_stiffness: bool,
+    /// Gravity, fixed frame, m/s².
+    pub gravity: Vector3<f64>,
+    /// Blade length, the scale of displacement and constraint tolerances, m.
+    pub length: f64,
+    /// Force scale below which multiplier increments count as absolute, N.
+    pub force_scale: f64,
+}
+
+/// A force applied at a fixed material point of one body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointLoad {
+    pub body: usize,
+    pub observer: Observer,
+    /// Reference position of the point in the body's frame.
+    pub s3: f64,
+}
+
+/// The Eq. 55 load (Section 5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScenePulse {
+    pub p0: f64,
+    pub p1: f64,
+    pub p: f64,
+    pub t1: f64,
+    pub t2: f64,
+    pub omega_n: f64,
+}
+
+impl ScenePulse {
+    /// The load at time t: (moving-frame force, fixed-frame force); one of the two is zero.
+    pub fn at(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        if t <= self.t1 {
+            let v = 0.5 * self.p0 * (1.0 - (2.0 * std::f64::consts::PI * t / self.t1).cos());
+            (Vector3::new(0.0, v, 0.0), Vector3::zeros())
+        } else if t <= self.t2 {
+            let tau = (t - self.t1) / (self.t2 - self.t1);
+            (Vector3::zeros(), Vector3::new(self.p1 * (2.0 * tau - tau * tau), 0.0, 0.0))
+        } else {
+            (Vector3::zeros(), Vector3::new(self.p1 * (1.0 + self.p * (self.omega_n * (t - self.t2)).cos() - self.p), 0.0, 0.0))
+        }
+    }
+}
+
+/// Loads held over a step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepInputs {
+    pub f_ext: Vector3<f64>,
+    pub root_torque: f64,
+    /// Prescribed hub angular velocity about x̄1 at the end of the step, rad/s.
+    pub hub_rate_end: f64,
+}
+
+/// The complete dynamic state (a plain value: cloning it is an FMU state).
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    pub t: f64,
+    pub frames: Vec<Frame>,
+    pub z: Vec<f64>,
+    pub zd: Vec<f64>,
+    pub zdd: Vec<f64>,
+    pub lam: Vec<f64>,
+    /// Prescribed hub angle ψ about x̄1 and its rate (root joints 2 and 3).
+    pub psi: f64,
+    pub psi_rate: f64,
+    pub work_ext: f64,
+    pub work_damp: f64,
+    pub power_ext: f64,
+    pub power_damp: f64,
+    /// Unwrapped rotor azimuth.
+    pub azimuth: f64,
+    pub iterations: usize,
+    pub updates: usize,
+    pub residual: f64,
+    pub gap: f64,
+}
+
+impl State {
+    /// Flattens the state (for FMU state serialization).
+    pub fn to_vec(&self) -> Vec<f64> {
+        let mut v = vec![self.t, self.frames.len() as f64, self.z.len() as f64, self.lam.len() as f64];
+        for f in &self.frames {
+            v.extend(f.xc.iter().chain(f.vc.iter()).chain(f.ac.iter()).chain(f.r.iter()).chain(f.omega.iter()).chain(f.alpha.iter()));
+        }
+        for x in [&self.z, &self.zd, &self.zdd, &self.lam] {
+            v.extend_from_slice(x);
+        }
+        v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap]);
+        v
+    }
+
+    /// Inverse of `to_vec`, checked against the expected dimensions.
+    pub fn from_vec(v: &[f64], frames: usize, n: usize, nc: usize) -> Result<State, String> {
+        let want = 4 + 24 * frames + 3 * n + nc + 11;
+        if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 {
+            return Err(format!("state has {} numbers for dimensions {:?}; this model needs {want}", v.len(), v.get(1..4)));
+        }
+        if v.iter().any(|x| !x.is_finite()) {
+            return Err("state holds non-finite numbers".into());
+        }
+        let mut it = v[4..].iter().copied();
+        let mut take = |k: usize| -> Vec<f64> { (&mut it).take(k).collect() };
+        let mut fr = Vec::with_capacity(frames);
+        for _ in 0..frames {
+            let x = take(24);
+            let v3 = |o: usize| Vector3::new(x[o], x[o + 1], x[o + 2]);
+            fr.push(Frame { xc: v3(0), vc: v3(3), ac: v3(6), r: nalgebra::Matrix3::from_column_slice(&x[9..18]), omega: v3(18), alpha: v3(21) });
+        }
+        let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
+        let s = take(11);
+        Ok(State {
+            t: v[0],
+            frames: fr,
+            z,
+            zd,
+            zdd,
+            lam,
+            psi: s[0],
+            psi_rate: s[1],
+            work_ext: s[2],
+            work_damp: s[3],
+            power_ext: s[4],
+            power_damp: s[5],
+            azimuth: s[6],
+            iterations: s[7] as usize,
+            updates: s[8] as usize,
+            residual: s[9],
+            gap: s[10],
+        })
+    }
+}
+
+/// The model with its loads and settings, plus reusable work storage.
+#[derive(Debug, Clone)]
+pub struct System {
+    pub model: Model,
+    pub settings: Settings,
+    pub load_point: PointLoad,
+    pub pulse: Option<ScenePulse>,
+    mats: Vec<BodyMatrices>,
+    khat: Mat<f64>,
+    rhs: Vec<f64>,
+}
+
+impl System {
+    pub fn new(model: Model, settings: Settings, load_point: PointLoad, pulse: Option<ScenePulse>) -> Self {
+        let mats = model.bodies.iter().map(BodyMatrices::new).collect();
+        let n = model.n_dof() + model.n_constraints();
+        System { model, settings, load_point, pulse, mats, khat: Mat::zeros(n, n), rhs: vec![0.0; n] }
+    }
+
+    fn form_matrices(&mut self, frames: &[Frame]) {
+        for (k, b) in self.model.bodies.iter().enumerate() {
+            self.mats[k].form(b, &frames[k], self.settings.geometric_stiffness);
+        }
+    }
+
+    /// External generalized forces at time t (Eq. 55 load, F_ext, root torque), added into f.
+    fn add_external(&self, t: f64, frames: &[Frame], inputs: &StepInputs, f: &mut [f64]) {
+        let lp = &self.load_point;
+        let fr = &frames[lp.body];
+        let (local, fixed) = match &self.pulse {
+            Some(p) => p.at(t),
+            None => (Vector3::zeros(), Vector3::zeros()),
+        };
+        let fl = local + fr.r.transpose() * (fixed + inputs.f_ext);
+        let off = self.model.offsets[lp.body];
+        let n = self.model.bodies[lp.body].n;
+        lp.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
+        if inputs.root_torque != 0.0 {
+            let m = frames[0].r.transpose() * Vector3::new(inputs.root_torque, 0.0, 0.0);
+            let n0 = self.model.bodies[0].n;
+            self.model.bodies[0].node_a.add_transpose(&[0.0, 0.0, 0.0, m[0], m[1], m[2]], &mut f[..n0]);
+        }
+    }
+
+    /// Power of the external loads and of structural damping at a state.
+    fn powers(&self, s: &State, inputs: &StepInputs) -> (f64, f64) {
+        let lp = &self.load_point;
+        let fr = &s.frames[lp.body];
+        let (local, fixed) = match &self.pulse {
+            Some(p) => p.at(s.t),
+            None => (Vector3::zeros(), Vector3::zeros()),
+        };
+        let force = fr.r * local + fixed + inputs.f_ext;
+        let m = self.motion(lp.body, &lp.observer, lp.s3, s);
+        let (_, v, _) = fr.point_kinematics(&m);
+        let mut p_ext = force.dot(&v);
+        if inputs.root_torque != 0.0 {
+            let b = &self.model.bodies[0];
+            let ma = self.motion(0, &b.node_a, 0.0, s);
+            let (_, w, _) = s.frames[0].point_rotation(&ma);
+            p_ext += inputs.root_torque * w[0];
+        }
+        let mut p_damp = 0.0;
+        for (k, b) in self.model.bodies.iter().enumerate() {
+            let yd = self.model.body_slice(k, &s.zd);
+            p_damp += b.c0.quad(yd, yd);
+        }
+        (p_ext, p_damp)
+    }
+
+    /// Relative motion of a body point read through an observer.
+    pub fn motion(&self, body: usize, o: &Observer, s3: f64, s: &State) -> NodeMotion {
+        let y = self.model.body_slice(body, &s.z);
+        let yd = self.model.body_slice(body, &s.zd);
+        let ydd = self.model.body_slice(body, &s.zdd);
+        NodeMotion {
+            x: Vector3::new(0.0, 0.0, s3) + o.displacement(y),
+            xd: o.displacement(yd),
+            xdd: o.displacement(ydd),
+            phi: o.rotation(y),
+            phid: o.rotation(yd),
+            phidd: o.rotation(ydd),
+        }
+    }
+
+    /// Residual of the equations of motion (Eq. 13) and constraints; returns max |Φ| (rotation rows
+    /// scaled by the blade length). With `assemble`, also fills K̂ = a_m M + a_c C + a_k K with the
+    /// constraint gradients B in its border (Eq. 39).
+    fn residual(&mut self, s: &State, inputs: &StepInputs, coef: (f64, f64, f64), assemble: bool) -> f64 {
+        let nd = self.model.n_dof();
+        let (mut r, mut khat) = (std::mem::take(&mut self.rhs), std::mem::replace(&mut self.khat, Mat::zeros(0, 0)));
+        r.iter_mut().for_each(|v| *v = 0.0);
+        if assemble {
+            khat.fill(0.0);
+        }
+        let g = self.settings.gravity;
+        for (k, b) in self.model.bodies.iter().enumerate() {
+            let off = self.model.offsets[k];
+            let f = &s.frames[k];
+            let rk = &mut r[off..off + b.n];
+            b.add_inertial_load(&f.ac_local(), &f.omega, &f.alpha, &(f.r.transpose() * g), rk);
+            let (y, yd, ydd) = (self.model.body_slice(k, &s.z), self.model.body_slice(k, &s.zd), self.model.body_slice(k, &s.zdd));
+            b.mass.mul_add(-1.0, ydd, rk);
+            self.mats[k].c.mul_add(-1.0, yd, rk);
+            self.mats[k].k.mul_add(-1.0, y, rk);
+            if assemble {
+                let (am, ac, ak) = coef;
+                b.mass.for_each(|i, j, v| khat[(off + i, off + j)] += am * v);
+                self.mats[k].c.for_each(|i, j, v| khat[(off + i, off + j)] += ac * v);
+                self.mats[k].k.for_each(|i, j, v| khat[(off + i, off + j)] += ak * v);
+            }
+        }
+        self.add_external(s.t, &s.frames, inputs, &mut r[..nd]);
+        let mut worst: f64 = 0.0;
+        for i in 0..self.model.n_constraints() {
+            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi);
+            let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
+            worst = worst.max(e.value.abs() * scale);
+            r[nd + i] = -e.value;
+            let lam = s.lam[i];
+            for (end, grad) in e.grads.iter() {
+                let Some(End { body, .. }) = end else { continue };
+                let o = self.model.observer(End { body: *body, at_b: end.unwrap().at_b });
+                let off = self.model.offsets[*body];
+                for (c, row) in grad.iter().zip(o.rows.iter()) {
+                    if *c == 0.0 {
+                        continue;
+                    }
+                    for &(j, v) in row {
+                        r[off + j] -= lam * c * v;
+                        if assemble {
+                            khat[(nd + i, off + j)] += c * v;
+                            khat[(off + j, nd + i)] += c * v;
+                        }
+                    }
+                }
+            }
+        }
+        self.rhs = r;
+        self.khat = khat;
+        worst
+    }
+
+    /// Consistent initial accelerations and multipliers: [M Bᵀ; B 0] [ÿ; λ] = [f − C ẏ − K y; 0].
+    pub fn initialize(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
+        let nd = self.model.n_dof();
+        s.zdd.iter_mut().for_each(|v| *v = 0.0);
+        s.lam.iter_mut().for_each(|v| *v = 0.0);
+        self.form_matrices(&s.frames);
+        self.residual(s, inputs, (1.0, 0.0, 0.0), true);
+        for i in nd..self.rhs.len() {
+            self.rhs[i] = 0.0;
+        }
+        let x = self.solve()?;
+        s.zdd.copy_from_slice(&x[..nd]);
+        s.lam.copy_from_slice(&x[nd..]);
+        let (pe, pd) = self.powers(s, inputs);
+        s.power_ext = pe;
+        s.power_damp = pd;
+        Ok(())
+    }
+
+    fn solve(&self) -> Result<Vec<f64>, SolverError> {
+        let lu = self.khat.partial_piv_lu();
+        let mut x = Mat::from_fn(self.rhs.len(), 1, |i, _| self.rhs[i]);
+        lu.solve_in_place(x.as_mut());
+        let out: Vec<f64> = (0..self.rhs.len()).map(|i| x[(i, 0)]).collect();
+        if out.iter().any(|v| !v.is_finite()) {
+            return Err(SolverError::step(0.0, "singular iteration matrix"));
+        }
+        Ok(out)
+    }
+
+    /// Frame gap of body k: max(|u_A|, |u_B⊥|, |φ̄3| L_k), m.
+    fn gap(&self, k: usize, z: &[f64]) -> f64 {
+        let b = &self.model.bodies[k];
+        let a = self.model.node_values(End { body: k, at_b: false }, z);
+        let bb = self.model.node_values(End { body: k, at_b: true }, z);
+        let perp = (bb.u[0].powi(2) + bb.u[1].powi(2)).sqrt();
+        a.u.norm().max(perp).max(0.5 * (a.phi[2] + bb.phi[2]).abs() * b.length)
+    }
+
+    /// Updates the frame of body k from its boundary nodes (Eqs. 41-54) and re-expresses the body's
+    /// state in the new frame, so that the fixed-frame motion is unchanged.
+    fn update_frame(&self, k: usize, s: &mut State) {
+        let b = &self.model.bodies[k];
+        let old = s.frames[k];
+        let ma = self.motion(k, &b.node_a, 0.0, s);
+        let mb = self.motion(k, &b.node_b, b.length, s);
+        let new = old.updated(&ma, &mb);
+        let off = self.model.offsets[k];
+        for node in 0..b.mesh.nodes() {
+            let o = Observer::fe_node(node);
+            let s3 = b.mesh.node_s3(node);
+            let m = self.motion(k, &o, s3, s);
+            let (p, v, a) = old.point_kinematics(&m);
+            let (q, wq, aq) = old.point_rotation(&m);
+            let mut m2 = new.relative_motion(&p, &v, &a, &q, &wq, &aq);
+            m2.x[2] -= s3;
+            let i = off + 6 * node;
+            for c in 0..3 {
+                s.z[i + c] = m2.x[c];
+                s.zd[i + c] = m2.xd[c];
+                s.zdd[i + c] = m2.xdd[c];
+                s.z[i + 3 + c] = m2.phi[c];
+                s.zd[i + 3 + c] = m2.phid[c];
+                s.zdd[i + 3 + c] = m2.phidd[c];
+            }
+        }
+        s.frames[k] = new;
+    }
+
+    /// Advances the state by one step of length dt to t_end (Section 4). On error the input state is
+    /// untouched (the step works on a copy).
+    pub fn step(&mut self, s0: &State, t_end: f64, inputs: &StepInputs) -> Result<State, SolverError> {
+        let dt = t_end - s0.t;
+        let nm = self.settings.newmark;
+        let (a0, a1) = nm.coefficients(dt);
+        let mut s = s0.clone();
+        s.t = t_end;
+        for f in s.frames.iter_mut() {
+            f.predict(dt);
+        }
+        {
+            let State { z, zd, zdd, .. } = &mut s;
+            Newmark::predict(dt, z, zd, zdd);
+        }
+        s.psi = s0.psi + 0.5 * (s0.psi_rate + inputs.hub_rate_end) * dt;
+        s.psi_rate = inputs.hub_rate_end;
+        let nd = self.model.n_dof();
+        let tol = self.settings.newton_tol;
+        let len = self.settings.length;
+        let mut iterations = 0;
+        let mut updates = 0;
+        let mut last_dz = f64::INFINITY;
+        let mut updated_once = false;
+        let fail = |t: f64, msg: String| SolverError::step(t, msg);
+        loop {
+            // Newton iteration with the frames held (Eqs. 39-40).
+            self.form_matrices(&s.frames);
+            let mut have_increment = false;
+            let residual = loop {
+                let phi = self.residual(&s, inputs, (a0, a1, 1.0), true);
+                if !phi.is_finite() || self.rhs.iter().any(|v| !v.is_finite()) {
+                    return Err(fail(t_end, "the state became non-finite (the step diverged)".into()));
+                }
+                if have_increment && last_dz <= tol && phi <= tol * len {
+                    break phi;
+                }
+                if iterations >= self.settings.max_iterations {
+                    return Err(fail(t_end, format!("Newton did not converge in {} iterations (last relative increment {last_dz:.3e}, constraint residual {phi:.3e} m)", self.settings.max_iterations)));
+                }
+                let dz = self.solve().map_err(|e| fail(t_end, e.to_string()))?;
+                {
+                    let State { z, zd, zdd, .. } = &mut s;
+                    nm.correct(dt, &dz[..nd], z, zd, zdd);
+                }
+                for (l, d) in s.lam.iter_mut().zip(&dz[nd..]) {
+                    *l += d;
+                }
+                let zn = dot(&s.z, &s.z).sqrt().max(1e-3 * len);
+                let ln = dot(&s.lam, &s.lam).sqrt().max(self.settings.force_scale);
+                last_dz = (dot(&dz[..nd], &dz[..nd]).sqrt() / zn).max(dot(&dz[nd..], &dz[nd..]).sqrt() / ln);
+                have_increment = true;
+                iterations += 1;
+            };
+            s.residual = residual;
+            // Frame updates (Section 4): every step by default, else when a gap exceeds the tolerance.
+            let gaps: Vec<f64> = (0..self.model.bodies.len()).map(|k| self.gap(k, &s.z)).collect();
+            s.gap = gaps.iter().copied().fold(0.0, f64::max);
+            if !self.settings.update_frames {
+                break;
+            }
+            let mut any = false;
+            for k in 0..gaps.len() {
+                let lk = self.model.bodies[k].length;
+                let need = if self.settings.frame_update_tol == 0.0 {
+                    !updated_once || gaps[k] > self.settings.frame_gap_tol * lk
+                } else {
+                    gaps[k] > self.settings.frame_update_tol
+                };
+                if need {
+                    self.update_frame(k, &mut s);
+                    any = true;
+                    updates += 1;
+                }
+            }
+            updated_once = true;
+            if !any {
+                break;
+            }
+            if updates > 10 * self.model.bodies.len() {
+                return Err(fail(t_end, format!("frame updates did not converge (gap {:.3e} m)", s.gap)));
+            }
+        }
+        s.iterations = iterations;
+        s.updates = updates;
+        let (pe, pd) = self.powers(&s, inputs);
+        s.work_ext += 0.5 * (s0.power_ext + pe) * dt;
+        s.work_damp += 0.5 * (s0.power_damp + pd) * dt;
+        s.power_ext = pe;
+        s.power_damp = pd;
+        let _ = nd;
+        Ok(s)
+    }
+}

@@ -1,0 +1,222 @@
+//! The moving frame of reference of a substructure: rotations (Eqs. 3-4), prediction (Eqs. 34-37)
+//! and the two-boundary-node update with a Householder reflection (Eqs. 41-54).
+
+use crate::substructure::skew;
+use nalgebra::{Matrix3, Vector3};
+
+/// Rotation tensor of the pseudovector θ by the Rodrigues formula (Eq. 3).
+pub fn rodrigues(theta: &Vector3<f64>) -> Matrix3<f64> {
+    let t = theta.norm();
+    if t < 1e-300 {
+        return Matrix3::identity();
+    }
+    let n = theta / t;
+    let (s, c) = t.sin_cos();
+    Matrix3::identity() * c + n * n.transpose() * (1.0 - c) + skew(&n) * s
+}
+
+/// Pseudovector θ of a rotation tensor, |θ| ≤ π, through the quaternion of Spurrier's algorithm
+/// (Crisfield, Vol. 2, Section 16.10): the largest of trace and diagonal picks the stable branch.
+pub fn spurrier(r: &Matrix3<f64>) -> Vector3<f64> {
+    let tr = r.trace();
+    let d = [r[(0, 0)], r[(1, 1)], r[(2, 2)]];
+    let (q0, q) = if tr >= d[0] && tr >= d[1] && tr >= d[2] {
+        let q0 = 0.5 * (1.0 + tr).sqrt();
+        let f = 0.25 / q0;
+        (q0, Vector3::new((r[(2, 1)] - r[(1, 2)]) * f, (r[(0, 2)] - r[(2, 0)]) * f, (r[(1, 0)] - r[(0, 1)]) * f))
+    } else {
+        let i = if d[0] >= d[1] && d[0] >= d[2] { 0 } else if d[1] >= d[2] { 1 } else { 2 };
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let mut q = Vector3::zeros();
+        q[i] = (0.5 * d[i] + 0.25 * (1.0 - tr)).sqrt();
+        let f = 0.25 / q[i];
+        let q0 = (r[(k, j)] - r[(j, k)]) * f;
+        q[j] = (r[(j, i)] + r[(i, j)]) * f;
+        q[k] = (r[(k, i)] + r[(i, k)]) * f;
+        (q0, q)
+    };
+    // Same rotation with q0 ≥ 0 gives the angle in [0, π].
+    let (q0, q) = if q0 < 0.0 { (-q0, -q) } else { (q0, q) };
+    let s = q.norm();
+    if s < 1e-300 {
+        return Vector3::zeros();
+    }
+    q * (2.0 * s.atan2(q0) / s)
+}
+
+/// The state of a moving frame: origin position, velocity, acceleration (fixed-frame components),
+/// rotation tensor R and angular velocity and acceleration (moving-frame components).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    pub xc: Vector3<f64>,
+    pub vc: Vector3<f64>,
+    pub ac: Vector3<f64>,
+    pub r: Matrix3<f64>,
+    pub omega: Vector3<f64>,
+    pub alpha: Vector3<f64>,
+}
+
+/// The motion of a point of the body: position, velocity and acceleration relative to the frame
+/// (moving components of s + u, u̇, ü) and its rotation φ, φ̇, φ̈.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodeMotion {
+    pub x: Vector3<f64>,
+    pub xd: Vector3<f64>,
+    pub xdd: Vector3<f64>,
+    pub phi: Vector3<f64>,
+    pub phid: Vector3<f64>,
+    pub phidd: Vector3<f64>,
+}
+
+impl Frame {
+    /// A frame at rest with rotation R and origin xc.
+    pub fn at_rest(xc: Vector3<f64>, r: Matrix3<f64>) -> Self {
+        Frame { xc, vc: Vector3::zeros(), ac: Vector3::zeros(), r, omega: Vector3::zeros(), alpha: Vector3::zeros() }
+    }
+
+    /// Taylor prediction over Δt (Eqs. 34-36).
+    pub fn predict(&mut self, dt: f64) {
+        self.xc += self.vc * dt + self.ac * (0.5 * dt * dt);
+        self.vc += self.ac * dt;
+        let dpsi = self.omega * dt + self.alpha * (0.5 * dt * dt);
+        self.omega += self.alpha * dt;
+        self.r *= rodrigues(&dpsi);
+    }
+
+    /// Origin acceleration in moving components (Eq. 37).
+    pub fn ac_local(&self) -> Vector3<f64> {
+        self.r.transpose() * self.ac
+    }
+
+    /// Fixed-frame position, velocity and acceleration of a body point with relative motion m (Eqs. 2, 5, 6).
+    pub fn point_kinematics(&self, m: &NodeMotion) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let w = skew(&self.omega);
+        let a = skew(&self.alpha);
+        let p = self.xc + self.r * m.x;
+        let v = self.vc + self.r * (w * m.x + m.xd);
+        let acc = self.ac + self.r * ((a + w * w) * m.x + 2.0 * w * m.xd + m.xdd);
+        (p, v, acc)
+    }
+
+    /// Fixed-frame orientation, angular velocity and angular acceleration of a body point's triad,
+    /// with the node rotation R exp(φ̃) and angular velocity R(ω + φ̇) (small φ).
+    pub fn point_rotation(&self, m: &NodeMotion) -> (Matrix3<f64>, Vector3<f64>, Vector3<f64>) {
+        let q = self.r * rodrigues(&m.phi);
+        let w = self.r * (self.omega + m.phid);
+        let a = self.r * (self.alpha + self.omega.cross(&m.phid) + m.phidd);
+        (q, w, a)
+    }
+
+    /// Relative motion, in this frame, of a point whose fixed-frame kinematics are given
+    /// (the inverse of `point_kinematics` / `point_rotation`).
+    pub fn relative_motion(&self, p: &Vector3<f64>, v: &Vector3<f64>, a: &Vector3<f64>, q: &Matrix3<f64>, wq: &Vector3<f64>, aq: &Vector3<f64>) -> NodeMotion {
+        let rt = self.r.transpose();
+        let w = skew(&self.omega);
+        let al = skew(&self.alpha);
+        let x = rt * (p - self.xc);
+        let xd = rt * (v - self.vc) - w * x;
+        let xdd = rt * (a - self.ac) - (al + w * w) * x - 2.0 * w * xd;
+        let phi = spurrier(&(rt * q));
+        let phid = rt * wq - self.omega;
+        let phidd = rt * aq - self.alpha - self.omega.cross(&phid);
+        NodeMotion { x, xd, xdd, phi, phid, phidd }
+    }
+
+    /// The updated frame from the motion of boundary nodes A and B (Eqs. 41-54), where `sb` = |x_B − x_A|
+    /// is the distance at which node B lies on the new x3 axis. Returns the new frame.
+    pub fn updated(&self, a: &NodeMotion, b: &NodeMotion) -> Frame {
+        let w = skew(&self.omega);
+        let al = skew(&self.alpha);
+        // Origin follows node A (Eqs. 41-43).
+        let (xc, vc, ac) = self.point_kinematics(a);
+        // Mean twist about the beam axis (Eq. 44) and the rotated basis (Eq. 45).
+        let phi3 = 0.5 * (a.phi[2] + b.phi[2]);
+        let (s, c) = phi3.sin_cos();
+        let n1 = Vector3::new(c, s, 0.0);
+        let n2 = Vector3::new(-s, c, 0.0);
+        let n3 = Vector3::z();
+        // Householder reflection bringing n3 onto the chord A→B (Eqs. 46-47).
+        let chord = b.x - a.x;
+        let len = chord.norm();
+        let d = chord / len;
+        let n = (n3 + d).normalize();
+        let h = Matrix3::identity() - 2.0 * n * n.transpose();
+        let dr = Matrix3::from_columns(&[h * n1, h * n2, -(h * n3)]);
+        let r = self.r * dr; // Eq. 48
+        // Angular velocity from node B's velocity (Eqs. 49-51): rows 1 and 2 of ω̃ (0, 0, ℓ).
+        let vb = self.vc + self.r * (w * b.x + b.xd);
+        let rel = r.transpose() * (vb - vc);
+        let om_old = dr.transpose() * self.omega;
+        let omega = Vector3::new(-rel[1] / len, rel[0] / len, om_old[2] + 0.5 * (a.phid[2] + b.phid[2]));
+        // Angular acceleration from node B's acceleration (Eqs. 52-54).
+        let ab = self.ac + self.r * ((al + w * w) * b.x + 2.0 * w * b.xd + b.xdd);
+        let wn = skew(&omega);
+        let rel = r.transpose() * (ab - ac) - wn * wn * Vector3::new(0.0, 0.0, len);
+        let al_old = dr.transpose() * self.alpha;
+        let alpha = Vector3::new(-rel[1] / len, rel[0] / len, al_old[2] + 0.5 * (a.phidd[2] + b.phidd[2]));
+        Frame { xc, vc, ac, r, omega, alpha }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spurrier_inverts_rodrigues_up_to_pi() {
+        for th in [
+            Vector3::new(0.1, -0.2, 0.3),
+            Vector3::new(3.0, 0.1, 0.0),
+            Vector3::new(0.0, 0.0, -3.1),
+            Vector3::new(1e-9, 0.0, 0.0),
+            Vector3::new(-1.2, 2.2, 1.3).normalize() * 3.14159,
+        ] {
+            let back = spurrier(&rodrigues(&th));
+            assert!((back - th).norm() < 1e-9 * (1.0 + th.norm()), "{th:?} -> {back:?}");
+        }
+        assert!(rodrigues(&Vector3::new(0.3, 0.2, 0.1)).determinant().sub(1.0).abs() < 1e-14);
+    }
+
+    trait Sub {
+        fn sub(self, o: f64) -> f64;
+    }
+    impl Sub for f64 {
+        fn sub(self, o: f64) -> f64 {
+            self - o
+        }
+    }
+
+    #[test]
+    fn update_of_a_rigidly_rotating_frame_recovers_its_motion() {
+        // A frame at rest; the body rotates rigidly about x1 relative to it with small angle ψ,
+        // rate ψ̇ and acceleration ψ̈. The update must align x3 with the chord and take over ω, α.
+        let f = Frame::at_rest(Vector3::zeros(), Matrix3::identity());
+        let (psi, psid, psidd) = (0.01f64, 0.3f64, -0.2f64);
+        let len = 20.0;
+        let e = Vector3::new(0.0, -psi.sin(), psi.cos()) * len;
+        let ed = Vector3::new(0.0, -psi.cos(), -psi.sin()) * (len * psid);
+        let edd = Vector3::new(0.0, psi.sin(), -psi.cos()) * (len * psid * psid) + Vector3::new(0.0, -psi.cos(), -psi.sin()) * (len * psidd);
+        let zero = NodeMotion { x: Vector3::zeros(), xd: Vector3::zeros(), xdd: Vector3::zeros(), phi: Vector3::new(psi, 0.0, 0.0), phid: Vector3::new(psid, 0.0, 0.0), phidd: Vector3::new(psidd, 0.0, 0.0) };
+        let b = NodeMotion { x: e, xd: ed, xdd: edd, ..zero };
+        let g = f.updated(&zero, &b);
+        assert!((g.r - rodrigues(&Vector3::new(psi, 0.0, 0.0))).norm() < 1e-12);
+        assert!((g.omega - Vector3::new(psid, 0.0, 0.0)).norm() < 1e-12);
+        assert!((g.alpha - Vector3::new(psidd, 0.0, 0.0)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn re_expression_preserves_fixed_frame_motion() {
+        let f = Frame { xc: Vector3::new(0.1, 0.2, 0.3), vc: Vector3::new(1.0, -1.0, 0.5), ac: Vector3::new(0.1, 0.0, -0.3), r: rodrigues(&Vector3::new(0.2, -0.1, 0.4)), omega: Vector3::new(1.5, 0.1, -0.2), alpha: Vector3::new(0.1, 0.2, 0.3) };
+        let g = Frame { xc: Vector3::new(0.0, 0.3, 0.2), r: rodrigues(&Vector3::new(0.25, -0.12, 0.38)), omega: Vector3::new(1.4, 0.0, -0.1), ..f };
+        let m = NodeMotion { x: Vector3::new(0.01, 0.02, 5.0), xd: Vector3::new(0.1, 0.0, 0.0), xdd: Vector3::new(0.0, 0.3, 0.0), phi: Vector3::new(0.01, -0.02, 0.03), phid: Vector3::new(0.1, 0.2, 0.0), phidd: Vector3::new(0.0, 0.0, 1.0) };
+        let (p, v, a) = f.point_kinematics(&m);
+        let (q, wq, aq) = f.point_rotation(&m);
+        let m2 = g.relative_motion(&p, &v, &a, &q, &wq, &aq);
+        let (p2, v2, a2) = g.point_kinematics(&m2);
+        let (q2, wq2, aq2) = g.point_rotation(&m2);
+        for (x, y) in [(p, p2), (v, v2), (a, a2), (wq, wq2), (aq, aq2)] {
+            assert!((x - y).norm() < 1e-12);
+        }
+        assert!((q - q2).norm() < 1e-12);
+    }
+}

@@ -159,6 +159,13 @@ impl Scene {
         self.sys.model.n_dof()
     }
 
+    /// Fixed-base circular frequencies and mode shapes with the Eq. 56 stiffness at rotor speed Ω,
+    /// in the scene's frames with the coordinates taken as zero (use a clamped root joint).
+    pub fn fixed_base_modes(&self, omega: f64) -> Result<(Vec<f64>, faer::Mat<f64>), SolverError> {
+        crate::analysis::fixed_base_modes(&self.sys.model, &self.state.frames, self.state.psi, omega, self.cfg.geometric_stiffness)
+            .map_err(|e| SolverError::param("modal analysis", e))
+    }
+
     /// Replaces the body coordinates (for prescribing initial conditions in tests and examples);
     /// accelerations and multipliers are made consistent again.
     pub fn set_initial_coordinates(&mut self, z: &[f64], zd: &[f64]) -> Result<(), SolverError> {

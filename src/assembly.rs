@@ -1,7 +1,7 @@
 //! The global system: substructures joined, and the root held, by displacement and rotation
 //! constraints with Lagrange multipliers (Eqs. 16-21, 32-33).
 
-use crate::frame::Frame;
+use crate::frame::{Frame, rodrigues};
 use crate::profile::ProfileMatrix;
 use crate::substructure::{Observer, Substructure};
 use nalgebra::Vector3;
@@ -29,7 +29,7 @@ pub enum Partner {
 pub enum Row {
     /// Component k of x̄(a) − x̄(b) (Eq. 16); without b, x̄(a) minus the hub point (the origin).
     Position { a: End, b: Option<End>, k: usize },
-    /// (R_a* n_a)ᵀ m = 0 (Eqs. 18-19), with R* = R (I + φ̃) at the node (Eq. 17).
+    /// (R_a* n_a)ᵀ m = 0 (Eqs. 18-19), with R* = R exp(φ̃) at the node (Eq. 17 taken exactly).
     Orientation { a: End, na: Vector3<f64>, b: Partner },
 }
 
@@ -101,15 +101,22 @@ impl Model {
         f.xc + f.r * (s + self.node_values(e, z).u)
     }
 
-    /// R* n of Eq. 17, linearized: R (n + φ × n).
-    fn node_vector(&self, e: End, n: &Vector3<f64>, frames: &[Frame], z: &[f64]) -> Vector3<f64> {
+    /// R* n of Eq. 17 with the node rotation taken exactly, R* = R exp(φ̃), in frame components
+    /// (the body vector n*) and fixed components (R n*).
+    ///
+    /// Eq. 17 linearizes R* ≈ R (I + φ̃). With frames aligned to the chord, the root node turns
+    /// against its frame by about the deflection slope, and the linearization error φ²/2 then
+    /// changes whenever a frame update re-expresses φ: every update would leave a constraint
+    /// violation for Newton to remove. The exact rotation keeps Eq. 18 invariant under updates.
+    fn node_vector(&self, e: End, n: &Vector3<f64>, frames: &[Frame], z: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
         let phi = self.node_values(e, z).phi;
-        frames[e.body].r * (n + phi.cross(n))
+        let body = rodrigues(&phi) * n;
+        (body, frames[e.body].r * body)
     }
 
     fn partner_vector(&self, p: &Partner, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
         match p {
-            Partner::Body(e, n) => self.node_vector(*e, n, frames, z),
+            Partner::Body(e, n) => self.node_vector(*e, n, frames, z).1,
             Partner::Hub(m) => *m,
             Partner::SpinningHub => Vector3::new(0.0, -psi.sin(), psi.cos()),
         }
@@ -133,13 +140,16 @@ impl Model {
                 RowEval { value, grads: [(Some(*a), ga), gb] }
             }
             Row::Orientation { a, na, b } => {
-                let va = self.node_vector(*a, na, frames, z);
+                // Gradients with the spatial spin of the rotated vectors, δ(R exp(φ̃) n) ≈ R (δφ × n*),
+                // exact at φ = 0 and within O(|φ|) otherwise (Newton then converges linearly, fast).
+                let (na_star, va) = self.node_vector(*a, na, frames, z);
                 let m = self.partner_vector(b, frames, z, psi);
-                let ca = na.cross(&(frames[a.body].r.transpose() * m));
+                let ca = na_star.cross(&(frames[a.body].r.transpose() * m));
                 let ga = [0.0, 0.0, 0.0, ca[0], ca[1], ca[2]];
                 let gb = match b {
                     Partner::Body(e, nb) => {
-                        let cb = nb.cross(&(frames[e.body].r.transpose() * va));
+                        let nb_star = self.node_vector(*e, nb, frames, z).0;
+                        let cb = nb_star.cross(&(frames[e.body].r.transpose() * va));
                         (Some(*e), [0.0, 0.0, 0.0, cb[0], cb[1], cb[2]])
                     }
                     _ => (None, [0.0; 6]),
@@ -153,7 +163,7 @@ impl Model {
     pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
         match &self.rows[i] {
             Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
-                let va = self.node_vector(*a, na, frames, z);
+                let va = self.node_vector(*a, na, frames, z).1;
                 va.cross(&self.partner_vector(b, frames, z, psi)) * lambda
             }
             _ => Vector3::zeros(),

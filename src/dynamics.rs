@@ -3,7 +3,7 @@
 
 use crate::assembly::{BodyMatrices, End, Model};
 use crate::error::SolverError;
-use crate::frame::{Frame, NodeMotion};
+use crate::frame::{Frame, NodeMotion, spurrier};
 use crate::newmark::Newmark;
 use crate::substructure::{Observer, dot};
 use faer::Mat;
@@ -98,6 +98,9 @@ pub struct State {
     pub updates: usize,
     pub residual: f64,
     pub gap: f64,
+    /// The inputs of the last step (F_ext, root torque), for outputs.
+    pub f_ext: Vector3<f64>,
+    pub root_torque: f64,
 }
 
 impl State {
@@ -110,13 +113,13 @@ impl State {
         for x in [&self.z, &self.zd, &self.zdd, &self.lam] {
             v.extend_from_slice(x);
         }
-        v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap]);
+        v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque]);
         v
     }
 
     /// Inverse of `to_vec`, checked against the expected dimensions.
     pub fn from_vec(v: &[f64], frames: usize, n: usize, nc: usize) -> Result<State, String> {
-        let want = 4 + 24 * frames + 3 * n + nc + 11;
+        let want = 4 + 24 * frames + 3 * n + nc + 15;
         if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 {
             return Err(format!("state has {} numbers for dimensions {:?}; this model needs {want}", v.len(), v.get(1..4)));
         }
@@ -132,7 +135,7 @@ impl State {
             fr.push(Frame { xc: v3(0), vc: v3(3), ac: v3(6), r: nalgebra::Matrix3::from_column_slice(&x[9..18]), omega: v3(18), alpha: v3(21) });
         }
         let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
-        let s = take(11);
+        let s = take(15);
         Ok(State {
             t: v[0],
             frames: fr,
@@ -151,6 +154,8 @@ impl State {
             updates: s[8] as usize,
             residual: s[9],
             gap: s[10],
+            f_ext: Vector3::new(s[11], s[12], s[13]),
+            root_torque: s[14],
         })
     }
 }
@@ -165,13 +170,15 @@ pub struct System {
     mats: Vec<BodyMatrices>,
     khat: Mat<f64>,
     rhs: Vec<f64>,
+    /// Scale of the constraint border of K̂.
+    cscale: f64,
 }
 
 impl System {
     pub fn new(model: Model, settings: Settings, load_point: PointLoad, pulse: Option<ScenePulse>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
-        System { model, settings, load_point, pulse, mats, khat: Mat::zeros(n, n), rhs: vec![0.0; n] }
+        System { model, settings, load_point, pulse, mats, khat: Mat::zeros(n, n), rhs: vec![0.0; n], cscale: 1.0 }
     }
 
     fn form_matrices(&mut self, frames: &[Frame]) {
@@ -197,6 +204,18 @@ impl System {
             let n0 = self.model.bodies[0].n;
             self.model.bodies[0].node_a.add_transpose(&[0.0, 0.0, 0.0, m[0], m[1], m[2]], &mut f[..n0]);
         }
+    }
+
+    /// Fixed-frame position of the load point and the total point force there (scene load + F_ext).
+    pub fn load_point_force(&self, s: &State) -> (Vector3<f64>, Vector3<f64>) {
+        let lp = &self.load_point;
+        let fr = &s.frames[lp.body];
+        let (local, fixed) = match &self.pulse {
+            Some(p) => p.at(s.t),
+            None => (Vector3::zeros(), Vector3::zeros()),
+        };
+        let m = self.motion(lp.body, &lp.observer, lp.s3, s);
+        (fr.point_kinematics(&m).0, fr.r * local + fixed + s.f_ext)
     }
 
     /// Power of the external loads and of structural damping at a state.
@@ -268,12 +287,19 @@ impl System {
             }
         }
         self.add_external(s.t, &s.frames, inputs, &mut r[..nd]);
+        // The constraint border is scaled to the size of K̂'s diagonal, Δλ = cs μ, so that the
+        // saddle-point matrix stays balanced for any Δt (unscaled, 1/(βΔt²) M dwarfs B for small
+        // steps and the multipliers lose digits).
+        if assemble {
+            self.cscale = (0..nd).map(|i| khat[(i, i)].abs()).sum::<f64>() / nd as f64;
+        }
+        let cs = self.cscale;
         let mut worst: f64 = 0.0;
         for i in 0..self.model.n_constraints() {
             let e = self.model.eval_row(i, &s.frames, &s.z, s.psi);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst = worst.max(e.value.abs() * scale);
-            r[nd + i] = -e.value;
+            r[nd + i] = -cs * e.value;
             let lam = s.lam[i];
             for (end, grad) in e.grads.iter() {
                 let Some(End { body, .. }) = end else { continue };
@@ -286,8 +312,8 @@ impl System {
                     for &(j, v) in row {
                         r[off + j] -= lam * c * v;
                         if assemble {
-                            khat[(nd + i, off + j)] += c * v;
-                            khat[(off + j, nd + i)] += c * v;
+                            khat[(nd + i, off + j)] += cs * c * v;
+                            khat[(off + j, nd + i)] += cs * c * v;
                         }
                     }
                 }
@@ -321,11 +347,23 @@ impl System {
         let lu = self.khat.partial_piv_lu();
         let mut x = Mat::from_fn(self.rhs.len(), 1, |i, _| self.rhs[i]);
         lu.solve_in_place(x.as_mut());
-        let out: Vec<f64> = (0..self.rhs.len()).map(|i| x[(i, 0)]).collect();
+        let nd = self.model.n_dof();
+        let out: Vec<f64> = (0..self.rhs.len()).map(|i| if i < nd { x[(i, 0)] } else { self.cscale * x[(i, 0)] }).collect();
         if out.iter().any(|v| !v.is_finite()) {
             return Err(SolverError::step(0.0, "singular iteration matrix"));
         }
         Ok(out)
+    }
+
+    /// Kinetic plus strain energy of a state (diagnostics).
+    pub fn energy(&self, s: &State) -> f64 {
+        let mut e = 0.0;
+        for (k, b) in self.model.bodies.iter().enumerate() {
+            let f = &s.frames[k];
+            let (y, yd) = (self.model.body_slice(k, &s.z), self.model.body_slice(k, &s.zd));
+            e += b.kinetic_energy(&(f.r.transpose() * f.vc), &f.omega, y, yd) + 0.5 * b.ke.quad(y, y);
+        }
+        e
     }
 
     /// Frame gap of body k: max(|u_A|, |u_B⊥|, |φ̄3| L_k), m.
@@ -338,13 +376,22 @@ impl System {
     }
 
     /// Updates the frame of body k from its boundary nodes (Eqs. 41-54) and re-expresses the body's
-    /// state in the new frame, so that the fixed-frame motion is unchanged.
+    /// state in the new frame.
+    ///
+    /// Velocities and accelerations are mapped exactly (they are linear in the state). Displacements
+    /// and rotations are shifted by the rigid motion between the frames taken to first order,
+    /// u' = u − u_A − Δθ × s, φ' = φ − Δθ (Δθ the rotation vector of Rᵀ R'), which the elastic
+    /// stiffness does not see. The exact map would turn the chord lengthening of a linear bending
+    /// shape, |u_B⊥|²/2L, into axial strain at every update: with EA/L of order 1e9 N/m that is an
+    /// energy injection and an axial ringing of the multipliers that grows as Δt shrinks.
     fn update_frame(&self, k: usize, s: &mut State) {
         let b = &self.model.bodies[k];
         let old = s.frames[k];
         let ma = self.motion(k, &b.node_a, 0.0, s);
         let mb = self.motion(k, &b.node_b, b.length, s);
         let new = old.updated(&ma, &mb);
+        let dtheta = spurrier(&(old.r.transpose() * new.r));
+        let shift = ma.x;
         let off = self.model.offsets[k];
         for node in 0..b.mesh.nodes() {
             let o = Observer::fe_node(node);
@@ -352,14 +399,16 @@ impl System {
             let m = self.motion(k, &o, s3, s);
             let (p, v, a) = old.point_kinematics(&m);
             let (q, wq, aq) = old.point_rotation(&m);
-            let mut m2 = new.relative_motion(&p, &v, &a, &q, &wq, &aq);
-            m2.x[2] -= s3;
+            let m2 = new.relative_motion(&p, &v, &a, &q, &wq, &aq);
+            let sv = Vector3::new(0.0, 0.0, s3);
+            let u = m.x - sv - shift - dtheta.cross(&sv);
+            let phi = m.phi - dtheta;
             let i = off + 6 * node;
             for c in 0..3 {
-                s.z[i + c] = m2.x[c];
+                s.z[i + c] = u[c];
                 s.zd[i + c] = m2.xd[c];
                 s.zdd[i + c] = m2.xdd[c];
-                s.z[i + 3 + c] = m2.phi[c];
+                s.z[i + 3 + c] = phi[c];
                 s.zd[i + 3 + c] = m2.phid[c];
                 s.zdd[i + 3 + c] = m2.phidd[c];
             }
@@ -415,11 +464,18 @@ impl System {
                 for (l, d) in s.lam.iter_mut().zip(&dz[nd..]) {
                     *l += d;
                 }
+                // Increments relative to the state; a multiplier increment below what a round-off
+                // constraint residual (ε times the blade length, through K̂'s stiffness) produces counts
+                // as converged.
                 let zn = dot(&s.z, &s.z).sqrt().max(1e-3 * len);
                 let ln = dot(&s.lam, &s.lam).sqrt().max(self.settings.force_scale);
-                last_dz = (dot(&dz[..nd], &dz[..nd]).sqrt() / zn).max(dot(&dz[nd..], &dz[nd..]).sqrt() / ln);
+                let dl = (dot(&dz[nd..], &dz[nd..]).sqrt() - 1e3 * f64::EPSILON * self.cscale * len).max(0.0);
+                last_dz = (dot(&dz[..nd], &dz[..nd]).sqrt() / zn).max(dl / ln);
                 have_increment = true;
                 iterations += 1;
+                if std::env::var_os("FLEXBLADE_TRACE").is_some() {
+                    eprintln!("t={t_end:.6} it={iterations} updates={updates} increment={last_dz:.3e} constraint={phi:.3e} energy={:.9e}", self.energy(&s));
+                }
             };
             s.residual = residual;
             // Frame updates (Section 4): every step by default, else when a gap exceeds the tolerance.
@@ -452,6 +508,8 @@ impl System {
         }
         s.iterations = iterations;
         s.updates = updates;
+        s.f_ext = inputs.f_ext;
+        s.root_torque = inputs.root_torque;
         let (pe, pd) = self.powers(&s, inputs);
         s.work_ext += 0.5 * (s0.power_ext + pe) * dt;
         s.work_damp += 0.5 * (s0.power_damp + pd) * dt;

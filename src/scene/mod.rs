@@ -129,6 +129,8 @@ impl Scene {
             updates: 0,
             residual: 0.0,
             gap: 0.0,
+            f_ext: Vector3::zeros(),
+            root_torque: 0.0,
         };
         let mut sys = System::new(model, settings, load_point, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
@@ -285,6 +287,7 @@ impl Scene {
             let (p, h) = b.momenta(&vl, &f.omega, y, yd);
             h1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
         }
+        let (lp, lf) = self.sys.load_point_force(s);
         let frames = s.frames.iter().map(|f| FrameOutput { theta: spurrier(&f.r).into(), omega: f.omega.into(), alpha: f.alpha.into() }).collect();
         Outputs {
             time: s.t,
@@ -307,6 +310,8 @@ impl Scene {
             newton_iterations: s.iterations,
             frame_updates: s.updates,
             frame_gap: s.gap,
+            load_point: lp.into(),
+            load_force: lf.into(),
         }
     }
 

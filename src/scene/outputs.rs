@@ -54,4 +54,8 @@ pub struct Outputs {
     pub frame_updates: usize,
     /// Largest frame gap max(|u_A|, |u_B|) after the last step, m.
     pub frame_gap: f64,
+    /// Fixed-frame position of the load point (`load_radius`), m.
+    pub load_point: [f64; 3],
+    /// Total point force there (Eq. 55 load plus `F_ext`), fixed frame, N.
+    pub load_force: [f64; 3],
 }

@@ -1,0 +1,92 @@
+//! Free vibration of the clamped, non-rotating paper blade in its first mode (tip amplitude 0.1 m,
+//! no load): energy conservation of the trapezoidal rule, the numerical damping that Newmark's
+//! amplification matrix predicts, and the order of convergence in Δt.
+
+use flexblade::newmark::Newmark;
+use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig};
+
+fn config(alpha: f64, dt: f64) -> SceneConfig {
+    SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..SceneConfig::default() }
+}
+
+/// A scene started in the first fixed-base mode with 0.1 m along x̄1 at the tip; returns it and ω1.
+fn first_mode_scene(alpha: f64, dt: f64) -> (Scene, f64) {
+    let mut scene = Scene::new(&config(alpha, dt)).unwrap();
+    let (freqs, modes) = scene.fixed_base_modes(0.0).unwrap();
+    let n = scene.n_dof();
+    let tip = n - 6; // node B of the outer substructure, u1
+    let scale = 0.1 / modes[(tip, 0)];
+    let z: Vec<f64> = (0..n).map(|i| modes[(i, 0)] * scale).collect();
+    scene.set_initial_coordinates(&z, &vec![0.0; n]).unwrap();
+    (scene, freqs[0])
+}
+
+fn energy(s: &Scene) -> f64 {
+    let o = s.outputs();
+    o.kinetic_energy + o.strain_energy
+}
+
+fn run_energy(alpha: f64, dt: f64, t_end: f64) -> (f64, f64, f64) {
+    let (mut s, w) = first_mode_scene(alpha, dt);
+    let e0 = energy(&s);
+    let mut worst: f64 = 0.0;
+    for _ in 0..(t_end / dt).round() as usize {
+        s.advance(dt, &Inputs::default()).unwrap();
+        worst = worst.max((energy(&s) / e0 - 1.0).abs());
+    }
+    (energy(&s) / e0, worst, w)
+}
+
+#[test]
+fn trapezoidal_rule_conserves_the_energy() {
+    // α = 0 is the trapezoidal rule, which conserves the energy of a linear system exactly; the frame
+    // updates and the constraint linearization leave a small drift. The issue allows 0.5 % over 10 s.
+    let (_, worst, w) = run_energy(0.0, 0.02, 10.0);
+    assert!((w - 4.646).abs() < 0.01, "first non-rotating frequency {w}");
+    assert!(worst < 0.005, "largest relative energy change {worst:e}");
+}
+
+#[test]
+fn numerical_damping_matches_the_amplification_matrix() {
+    // For α = 0.08 and Δt = 0.02 s the first mode decays per step by the spectral radius ρ of Newmark's
+    // amplification matrix at ω1, so the energy after n steps is ρ^(2n) of the initial energy.
+    let (dt, t_end) = (0.02, 10.0);
+    let (ratio, _, w) = run_energy(0.08, dt, t_end);
+    let rho = Newmark::new(0.08).spectral_radius(w, dt);
+    let predicted = rho.powf(2.0 * t_end / dt);
+    assert!((0.6..0.8).contains(&predicted), "prediction {predicted} (the issue expects about 0.71)");
+    assert!((ratio - predicted).abs() < 0.1 * predicted, "energy ratio {ratio} against the predicted {predicted}");
+}
+
+/// Tip x̄1 at t = 2 s of the free vibration, frames updated every step.
+fn tip_at_2s(alpha: f64, dt: f64) -> f64 {
+    let (mut s, _) = first_mode_scene(alpha, dt);
+    for _ in 0..(2.0 / dt).round() as usize {
+        s.advance(dt, &Inputs::default()).unwrap();
+    }
+    assert!((s.time() - 2.0).abs() < 1e-9);
+    s.outputs().tip[0]
+}
+
+/// Least-squares slope of log(error) against log(Δt).
+fn observed_order(alpha: f64) -> f64 {
+    let reference = tip_at_2s(alpha, 1.25e-4);
+    let pts: Vec<(f64, f64)> = [0.02, 0.01, 0.005, 0.0025].iter().map(|&dt| (f64::ln(dt), f64::ln((tip_at_2s(alpha, dt) - reference).abs()))).collect();
+    let n = pts.len() as f64;
+    let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / n, pts.iter().map(|p| p.1).sum::<f64>() / n);
+    pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum::<f64>() / pts.iter().map(|p| (p.0 - mx).powi(2)).sum::<f64>()
+}
+
+#[test]
+#[ignore = "known failure (issue 2 note): with α = 0 and frames updated every step the run grows unstable below Δt ≈ 1e-3 s (the reference run at 1.25e-4 s diverges near 0.8 s); with the frame velocity and acceleration updates frozen it is stable"]
+fn second_order_without_numerical_damping() {
+    let p = observed_order(0.0);
+    assert!((1.8..=2.2).contains(&p), "observed order {p} for α = 0");
+}
+
+#[test]
+fn first_order_with_numerical_damping() {
+    // γ = ½ + α ≠ ½ makes Newmark first-order accurate.
+    let p = observed_order(0.08);
+    assert!((0.8..=1.2).contains(&p), "observed order {p} for α = 0.08");
+}

@@ -6,8 +6,7 @@ use crate::error::SolverError;
 use crate::frame::{Frame, NodeMotion, spurrier};
 use crate::newmark::Newmark;
 use crate::substructure::{Observer, dot};
-use faer::Mat;
-use faer::linalg::solvers::Solve;
+use crate::linsolve::SparseKkt;
 use nalgebra::Vector3;
 
 /// Integration and iteration settings.
@@ -168,7 +167,7 @@ pub struct System {
     pub load_point: PointLoad,
     pub pulse: Option<ScenePulse>,
     mats: Vec<BodyMatrices>,
-    khat: Mat<f64>,
+    kkt: Option<SparseKkt>,
     rhs: Vec<f64>,
     /// Scale of the constraint border of K̂.
     cscale: f64,
@@ -178,7 +177,40 @@ impl System {
     pub fn new(model: Model, settings: Settings, load_point: PointLoad, pulse: Option<ScenePulse>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
-        System { model, settings, load_point, pulse, mats, khat: Mat::zeros(n, n), rhs: vec![0.0; n], cscale: 1.0 }
+        let mut sys = System { model, settings, load_point, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };
+        let order = sys.pattern_order();
+        sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
+        sys
+    }
+
+    /// The entries of K̂ in the order `residual` adds them: the body blocks (M, C, K on each body's
+    /// pattern), then for each constraint row its B and Bᵀ entries.
+    fn pattern_order(&self) -> Vec<(usize, usize)> {
+        let nd = self.model.n_dof();
+        let mut order = Vec::new();
+        for (k, b) in self.model.bodies.iter().enumerate() {
+            let off = self.model.offsets[k];
+            for _ in 0..3 {
+                b.mass.for_each(|i, j, _| order.push((off + i, off + j)));
+            }
+        }
+        let frames: Vec<Frame> = (0..self.model.bodies.len()).map(|_| Frame::at_rest(Vector3::zeros(), nalgebra::Matrix3::identity())).collect();
+        let z = vec![0.0; nd];
+        for i in 0..self.model.n_constraints() {
+            let e = self.model.eval_row(i, &frames, &z, 0.0);
+            for (end, _) in e.grads.iter() {
+                let Some(end) = end else { continue };
+                let o = self.model.observer(*end);
+                let off = self.model.offsets[end.body];
+                for row in o.rows.iter() {
+                    for &(j, _) in row {
+                        order.push((nd + i, off + j));
+                        order.push((off + j, nd + i));
+                    }
+                }
+            }
+        }
+        order
     }
 
     fn form_matrices(&mut self, frames: &[Frame]) {
@@ -264,10 +296,22 @@ impl System {
     /// constraint gradients B in its border (Eq. 39).
     fn residual(&mut self, s: &State, inputs: &StepInputs, coef: (f64, f64, f64), assemble: bool) -> f64 {
         let nd = self.model.n_dof();
-        let (mut r, mut khat) = (std::mem::take(&mut self.rhs), std::mem::replace(&mut self.khat, Mat::zeros(0, 0)));
+        let mut r = std::mem::take(&mut self.rhs);
+        let mut kkt = self.kkt.take().expect("K̂ storage");
         r.iter_mut().for_each(|v| *v = 0.0);
+        let (am, ac, ak) = coef;
         if assemble {
-            khat.fill(0.0);
+            kkt.begin();
+            // The constraint border is scaled to the size of K̂'s diagonal, Δλ = cs μ, so that the
+            // saddle-point matrix stays balanced for any Δt (unscaled, 1/(βΔt²) M dwarfs B for small
+            // steps and the multipliers lose digits).
+            let mut diag = 0.0;
+            for (k, b) in self.model.bodies.iter().enumerate() {
+                for i in 0..b.n {
+                    diag += (am * b.mass.get(i, i) + ac * self.mats[k].c.get(i, i) + ak * self.mats[k].k.get(i, i)).abs();
+                }
+            }
+            self.cscale = diag / nd as f64;
         }
         let g = self.settings.gravity;
         for (k, b) in self.model.bodies.iter().enumerate() {
@@ -280,19 +324,12 @@ impl System {
             self.mats[k].c.mul_add(-1.0, yd, rk);
             self.mats[k].k.mul_add(-1.0, y, rk);
             if assemble {
-                let (am, ac, ak) = coef;
-                b.mass.for_each(|i, j, v| khat[(off + i, off + j)] += am * v);
-                self.mats[k].c.for_each(|i, j, v| khat[(off + i, off + j)] += ac * v);
-                self.mats[k].k.for_each(|i, j, v| khat[(off + i, off + j)] += ak * v);
+                b.mass.for_each(|_, _, v| kkt.add(am * v));
+                self.mats[k].c.for_each(|_, _, v| kkt.add(ac * v));
+                self.mats[k].k.for_each(|_, _, v| kkt.add(ak * v));
             }
         }
         self.add_external(s.t, &s.frames, inputs, &mut r[..nd]);
-        // The constraint border is scaled to the size of K̂'s diagonal, Δλ = cs μ, so that the
-        // saddle-point matrix stays balanced for any Δt (unscaled, 1/(βΔt²) M dwarfs B for small
-        // steps and the multipliers lose digits).
-        if assemble {
-            self.cscale = (0..nd).map(|i| khat[(i, i)].abs()).sum::<f64>() / nd as f64;
-        }
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
         for i in 0..self.model.n_constraints() {
@@ -302,25 +339,23 @@ impl System {
             r[nd + i] = -cs * e.value;
             let lam = s.lam[i];
             for (end, grad) in e.grads.iter() {
-                let Some(End { body, .. }) = end else { continue };
-                let o = self.model.observer(End { body: *body, at_b: end.unwrap().at_b });
-                let off = self.model.offsets[*body];
+                let Some(end) = end else { continue };
+                let o = self.model.observer(*end);
+                let off = self.model.offsets[end.body];
                 for (c, row) in grad.iter().zip(o.rows.iter()) {
-                    if *c == 0.0 {
-                        continue;
-                    }
                     for &(j, v) in row {
                         r[off + j] -= lam * c * v;
                         if assemble {
-                            khat[(nd + i, off + j)] += cs * c * v;
-                            khat[(off + j, nd + i)] += cs * c * v;
+                            kkt.add(cs * c * v);
+                            kkt.add(cs * c * v);
                         }
                     }
                 }
             }
         }
+        debug_assert!(!assemble || kkt.complete());
         self.rhs = r;
-        self.khat = khat;
+        self.kkt = Some(kkt);
         worst
     }
 
@@ -334,6 +369,7 @@ impl System {
         for i in nd..self.rhs.len() {
             self.rhs[i] = 0.0;
         }
+        self.factorize()?;
         let x = self.solve()?;
         s.zdd.copy_from_slice(&x[..nd]);
         s.lam.copy_from_slice(&x[nd..]);
@@ -343,16 +379,23 @@ impl System {
         Ok(())
     }
 
-    fn solve(&self) -> Result<Vec<f64>, SolverError> {
-        let lu = self.khat.partial_piv_lu();
-        let mut x = Mat::from_fn(self.rhs.len(), 1, |i, _| self.rhs[i]);
-        lu.solve_in_place(x.as_mut());
+    /// Factorizes K̂ as last assembled.
+    fn factorize(&mut self) -> Result<(), SolverError> {
+        self.kkt.as_mut().expect("K̂ storage").factorize().map_err(|e| SolverError::step(0.0, e))
+    }
+
+    /// Solves K̂ Δz = r with the last factorization; returns Δz with the multiplier part unscaled.
+    fn solve(&mut self) -> Result<Vec<f64>, SolverError> {
         let nd = self.model.n_dof();
-        let out: Vec<f64> = (0..self.rhs.len()).map(|i| if i < nd { x[(i, 0)] } else { self.cscale * x[(i, 0)] }).collect();
-        if out.iter().any(|v| !v.is_finite()) {
+        let mut x = self.rhs.clone();
+        self.kkt.as_mut().expect("K̂ storage").solve(&mut x);
+        for v in x[nd..].iter_mut() {
+            *v *= self.cscale;
+        }
+        if x.iter().any(|v| !v.is_finite()) {
             return Err(SolverError::step(0.0, "singular iteration matrix"));
         }
-        Ok(out)
+        Ok(x)
     }
 
     /// Kinetic plus strain energy of a state (diagnostics).
@@ -439,14 +482,23 @@ impl System {
         let mut iterations = 0;
         let mut updates = 0;
         let mut last_dz = f64::INFINITY;
+        let mut prev_dz;
+        let mut refactor = true;
         let mut updated_once = false;
         let fail = |t: f64, msg: String| SolverError::step(t, msg);
         loop {
             // Newton iteration with the frames held (Eqs. 39-40).
             self.form_matrices(&s.frames);
             let mut have_increment = false;
+            prev_dz = f64::INFINITY;
             let residual = loop {
-                let phi = self.residual(&s, inputs, (a0, a1, 1.0), true);
+                // Modified Newton: K̂ is factorized at the first iteration of a step and again only
+                // when the iteration contracts slowly; the residual always uses the current matrices.
+                let phi = self.residual(&s, inputs, (a0, a1, 1.0), refactor);
+                if refactor {
+                    self.factorize().map_err(|e| fail(t_end, e.to_string()))?;
+                    refactor = false;
+                }
                 if !phi.is_finite() || self.rhs.iter().any(|v| !v.is_finite()) {
                     return Err(fail(t_end, "the state became non-finite (the step diverged)".into()));
                 }
@@ -471,6 +523,10 @@ impl System {
                 let ln = dot(&s.lam, &s.lam).sqrt().max(self.settings.force_scale);
                 let dl = (dot(&dz[nd..], &dz[nd..]).sqrt() - 1e3 * f64::EPSILON * self.cscale * len).max(0.0);
                 last_dz = (dot(&dz[..nd], &dz[..nd]).sqrt() / zn).max(dl / ln);
+                if have_increment && last_dz > 0.25 * prev_dz {
+                    refactor = true;
+                }
+                prev_dz = last_dz;
                 have_increment = true;
                 iterations += 1;
                 if std::env::var_os("FLEXBLADE_TRACE").is_some() {

@@ -12,6 +12,7 @@ pub mod dynamics;
 pub mod error;
 pub mod fmi2;
 pub mod frame;
+pub mod linsolve;
 pub mod modal;
 pub mod newmark;
 pub mod profile;

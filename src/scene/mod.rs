@@ -168,6 +168,23 @@ impl Scene {
             .map_err(|e| SolverError::param("modal analysis", e))
     }
 
+    /// Makes the initial accelerations and multipliers consistent with the inputs that hold from
+    /// t = 0 (an importer sets them before ExitInitializationMode). Only valid before the first step.
+    pub fn set_initial_inputs(&mut self, inputs: &Inputs) -> Result<(), SolverError> {
+        if self.state.t != 0.0 {
+            return Err(SolverError::param("initial inputs", "can only be set before the first step"));
+        }
+        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in)] {
+            if !v.is_finite() {
+                return Err(SolverError::param(name, format!("input {v} is not finite")));
+            }
+        }
+        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate };
+        self.state.f_ext = si.f_ext;
+        self.state.root_torque = si.root_torque;
+        self.sys.initialize(&mut self.state, &si)
+    }
+
     /// Replaces the body coordinates (for prescribing initial conditions in tests and examples);
     /// accelerations and multipliers are made consistent again.
     pub fn set_initial_coordinates(&mut self, z: &[f64], zd: &[f64]) -> Result<(), SolverError> {
@@ -192,16 +209,28 @@ impl Scene {
                 return Err(SolverError::param(name, format!("input {v} is not finite")));
             }
         }
-        let n = ((h / self.cfg.dt) - 1e-9).ceil().max(1.0) as usize;
+        let dt = self.cfg.dt;
+        let n = ((h / dt) - 1e-9).ceil().max(1.0) as usize;
         let t0 = self.state.t;
+        // On the regular grid (t0 and h multiples of dt) the substep ends are computed as m·dt, so
+        // that any communication step that is a multiple of dt gives bit-identical substeps.
+        let m0 = (t0 / dt).round();
+        let regular = (h - n as f64 * dt).abs() <= 1e-9 * h && (t0 - m0 * dt).abs() <= 1e-9 * dt.max(t0);
         let driven = self.cfg.root_joint == RootJoint::PrescribedSpeed;
         let rate0 = self.state.psi_rate;
         let rate1 = if driven { inputs.rotor_speed_in } else { 0.0 };
+        let _ = dt;
         let mut s = self.state.clone();
         let (mut iters, mut updates) = (0, 0);
         for k in 0..n {
-            let t_end = if k + 1 == n { t0 + h } else { t0 + h * (k + 1) as f64 / n as f64 };
-            let frac = |t: f64| (t - t0) / h;
+            let t_end = if regular {
+                (m0 + (k + 1) as f64) * dt
+            } else if k + 1 == n {
+                t0 + h
+            } else {
+                t0 + h * (k + 1) as f64 / n as f64
+            };
+            let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
             let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t) };
             s = self.substep(&s, t_end, &si, 0)?;
             iters += s.iterations;

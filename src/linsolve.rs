@@ -1,0 +1,102 @@
+//! The saddle-point solve K̂ Δz = r of each Newton iteration (Eq. 39), by faer's sparse LU with a
+//! symbolic factorization computed once for the model's fixed sparsity pattern.
+
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::sparse::linalg::lu::{LuSymbolicParams, NumericLu, SymbolicLu, factorize_symbolic_lu};
+use faer::sparse::{SparseColMat, Triplet};
+use faer::{Conj, Mat, Par};
+
+/// K̂ with a fixed pattern. Entries are added in a fixed order (the assembly's), each to a
+/// precomputed slot of the CSC value array, so that refilling and refactoring never allocate.
+pub struct SparseKkt {
+    n: usize,
+    mat: SparseColMat<usize, f64>,
+    slots: Vec<usize>,
+    cursor: usize,
+    symbolic: SymbolicLu<usize>,
+    numeric: NumericLu<usize, f64>,
+    mem: MemBuffer,
+    rhs: Mat<f64>,
+}
+
+impl std::fmt::Debug for SparseKkt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "SparseKkt {{ n: {}, nnz: {} }}", self.n, self.mat.compute_nnz())
+    }
+}
+
+impl Clone for SparseKkt {
+    fn clone(&self) -> Self {
+        // The factorization is work storage: a clone refactors before its first solve.
+        SparseKkt::new(self.n, &self.pattern()).expect("pattern was valid")
+    }
+}
+
+impl SparseKkt {
+    /// Builds the pattern from the entries (i, j) in the order the assembly will add them.
+    pub fn new(n: usize, order: &[(usize, usize)]) -> Result<Self, String> {
+        let trip: Vec<_> = order.iter().map(|&(i, j)| Triplet::new(i, j, 1.0)).collect();
+        let mat = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &trip).map_err(|e| format!("pattern: {e:?}"))?;
+        let slots = {
+            let s = mat.symbolic();
+            order
+                .iter()
+                .map(|&(i, j)| s.col_range(j).start + s.row_idx_of_col_raw(j).binary_search(&i).expect("entry in pattern"))
+                .collect()
+        };
+        let symbolic = factorize_symbolic_lu(mat.symbolic(), LuSymbolicParams::default()).map_err(|e| format!("symbolic LU: {e:?}"))?;
+        let req = StackReq::any_of(&[symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()), symbolic.solve_in_place_scratch::<f64>(1, Par::Seq)]);
+        Ok(SparseKkt { n, mat, slots, cursor: 0, symbolic, numeric: NumericLu::new(), mem: MemBuffer::new(req), rhs: Mat::zeros(n, 1) })
+    }
+
+    fn pattern(&self) -> Vec<(usize, usize)> {
+        let s = self.mat.symbolic();
+        let mut inv = vec![(0, 0); self.mat.compute_nnz()];
+        for j in 0..self.n {
+            for (k, &i) in s.row_idx_of_col_raw(j).iter().enumerate() {
+                inv[s.col_range(j).start + k] = (i, j);
+            }
+        }
+        self.slots.iter().map(|&s| inv[s]).collect()
+    }
+
+    /// Starts a refill: every value is zeroed and the next `add` goes to the first slot.
+    pub fn begin(&mut self) {
+        self.mat.val_mut().fill(0.0);
+        self.cursor = 0;
+    }
+
+    /// Adds the next entry in assembly order.
+    #[inline]
+    pub fn add(&mut self, v: f64) {
+        let s = self.slots[self.cursor];
+        self.mat.val_mut()[s] += v;
+        self.cursor += 1;
+    }
+
+    /// True when the refill added exactly the pattern's entries.
+    pub fn complete(&self) -> bool {
+        self.cursor == self.slots.len()
+    }
+
+    /// Numeric LU of the current values; then `solve` reuses it until the next factorization.
+    pub fn factorize(&mut self) -> Result<(), String> {
+        self.symbolic
+            .factorize_numeric_lu(&mut self.numeric, self.mat.as_ref(), Par::Seq, MemStack::new(&mut self.mem), Default::default())
+            .map(|_| ())
+            .map_err(|e| format!("LU factorization failed: {e:?}"))
+    }
+
+    /// Solves with the last factorization, in place.
+    pub fn solve(&mut self, x: &mut [f64]) {
+        for (i, v) in x.iter().enumerate() {
+            self.rhs[(i, 0)] = *v;
+        }
+        // SAFETY of the API: the numeric factorization was made from this symbolic one.
+        let lu = faer::sparse::linalg::lu::LuRef::new_unchecked(&self.symbolic, &self.numeric);
+        lu.solve_in_place_with_conj(Conj::No, self.rhs.as_mut(), Par::Seq, MemStack::new(&mut self.mem));
+        for (i, v) in x.iter_mut().enumerate() {
+            *v = self.rhs[(i, 0)];
+        }
+    }
+}

@@ -1,3 +1,102 @@
-fn main() {
-    println!("Hello, world!");
+//! fmu-build: builds the release cdylib and packages `target/fmu/flexblade.fmu`.
+//!
+//! ```text
+//! cargo run --release -p fmu-build              # build the .so, write target/fmu/flexblade.fmu
+//! cargo run --release -p fmu-build -- --check   # fail if modelDescription/ or the README table is stale
+//! cargo run --release -p fmu-build -- --update  # rewrite modelDescription/modelDescription.xml and the README table
+//! ```
+//! `--skip-cargo` packages the existing `target/release/libflexblade.so` without running cargo.
+
+use std::path::PathBuf;
+use std::process::{Command, ExitCode};
+
+use fmu_build::*;
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
+}
+
+/// What is stale: the committed model description and the README table against the table.
+fn stale() -> Vec<String> {
+    let mut out = Vec::new();
+    let md = committed_model_description();
+    if std::fs::read_to_string(&md).ok().as_deref() != Some(model_description_xml().as_str()) {
+        out.push(format!("{} differs from the generated model description", md.display()));
+    }
+    let readme = workspace_root().join("README.md");
+    match std::fs::read_to_string(&readme) {
+        Ok(text) => match readme_with_table(&text) {
+            Some(t) if t == text => {}
+            Some(_) => out.push(format!("{}: the variable table differs from the generated one", readme.display())),
+            None => out.push(format!("{}: no variable table markers ({README_BEGIN} ... {README_END})", readme.display())),
+        },
+        Err(e) => out.push(format!("{}: {e}", readme.display())),
+    }
+    out
+}
+
+fn update() -> Result<(), String> {
+    let md = committed_model_description();
+    std::fs::create_dir_all(md.parent().expect("has a parent")).map_err(|e| e.to_string())?;
+    std::fs::write(&md, model_description_xml()).map_err(|e| format!("{}: {e}", md.display()))?;
+    println!("wrote {}", md.display());
+    let readme = workspace_root().join("README.md");
+    let text = std::fs::read_to_string(&readme).map_err(|e| format!("{}: {e}", readme.display()))?;
+    let new = readme_with_table(&text).ok_or_else(|| format!("{}: no variable table markers", readme.display()))?;
+    std::fs::write(&readme, new).map_err(|e| format!("{}: {e}", readme.display()))?;
+    println!("updated the variable table in {}", readme.display());
+    Ok(())
+}
+
+fn build(skip_cargo: bool) -> Result<PathBuf, String> {
+    if !skip_cargo {
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let status = Command::new(cargo)
+            .args(["build", "--release", "-p", "flexblade"])
+            .current_dir(workspace_root())
+            .status()
+            .map_err(|e| format!("cannot run cargo: {e}"))?;
+        if !status.success() {
+            return Err(format!("cargo build --release -p flexblade failed ({status})"));
+        }
+    }
+    let so = target_dir().join("release").join("libflexblade.so");
+    let out = target_dir().join("fmu").join(format!("{}.fmu", flexblade::fmi2::MODEL_IDENTIFIER));
+    write_fmu(&out, &so, &workspace_root().join("resources"))?;
+    Ok(out)
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let has = |f: &str| args.iter().any(|a| a == f);
+    if let Some(bad) = args.iter().find(|a| !["--check", "--update", "--skip-cargo"].contains(&a.as_str())) {
+        eprintln!("fmu-build: unknown argument {bad} (use --check, --update or --skip-cargo)");
+        return ExitCode::from(2);
+    }
+    if has("--update") {
+        return match update() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("fmu-build: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
+    let stale = stale();
+    for s in &stale {
+        eprintln!("fmu-build: warning: {s}; run `cargo run --release -p fmu-build -- --update`");
+    }
+    if has("--check") {
+        return if stale.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE };
+    }
+    match build(has("--skip-cargo")) {
+        Ok(out) => {
+            println!("{}", out.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("fmu-build: {e}");
+            ExitCode::FAILURE
+        }
+    }
 }

@@ -1,0 +1,92 @@
+"""Runs the Section 5 scene of Holm-Jorgensen & Nielsen through the flexblade FMU with fmpy and writes
+out/section5.csv plus PNG plots like the paper's Figs. 7-9: the frame angular velocities (Fig. 7), the
+tip position along x1 (Fig. 8) and the root force (Fig. 9).
+
+    .venv/bin/python examples/section5.py [--fmu target/fmu/flexblade.fmu] [--out out] [--stop 30]
+                                          [--set name=value ...]
+"""
+
+import argparse
+import pathlib
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+OUTPUTS = ["tip.x1", "tip.x2", "tip.x3", "tip.flap", "tip.edge", "root.F1", "root.F2", "root.F3",
+           "root.M1", "root.M2", "root.M3", "root.M_flap", "root.M_edge", "energy.kinetic", "energy.strain",
+           "work.external", "rotor.angular_momentum", "rotor.speed", "rotor.azimuth",
+           *[f"frame{k}.{q}{c}" for k in (1, 2) for q in ("theta", "omega", "alpha") for c in (1, 2, 3)],
+           "constraint_residual", "newton_iterations", "frame_updates"]
+
+
+def parse_value(md, name, text):
+    v = next((v for v in md.modelVariables if v.name == name), None)
+    if v is None:
+        raise SystemExit(f"unknown variable {name!r}")
+    return {"Real": float, "Integer": int, "Boolean": lambda s: s.lower() in ("1", "true"),
+            "String": str}[v.type](text)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "flexblade.fmu"))
+    ap.add_argument("--out", default=str(ROOT / "out"))
+    ap.add_argument("--stop", type=float, default=30.0)
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a parameter or input start value, e.g. --set reduction=0")
+    args = ap.parse_args()
+    md = read_model_description(args.fmu)
+    start_values = {}
+    for item in args.set:
+        name, _, text = item.partition("=")
+        start_values[name] = parse_value(md, name, text)
+
+    started = time.perf_counter()
+    r = simulate_fmu(args.fmu, stop_time=args.stop, output_interval=0.02, start_values=start_values,
+                     output=OUTPUTS)
+    wall = time.perf_counter() - started
+    t = r["time"]
+
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    csv = out / "section5.csv"
+    columns = ["time", *OUTPUTS]
+    np.savetxt(csv, np.column_stack([r[c] for c in columns]), delimiter=",", header=",".join(columns),
+               comments="", fmt="%.10g")
+
+    def figure(name, title, ylabel, curves):
+        fig, ax = plt.subplots(figsize=(8, 4.5))
+        for col, label in curves:
+            ax.plot(t, r[col], label=label, lw=1.2)
+        ax.set(title=title, xlabel="t [s]", ylabel=ylabel)
+        ax.grid(True, alpha=0.4)
+        if len(curves) > 1:
+            ax.legend()
+        fig.tight_layout()
+        fig.savefig(out / name, dpi=120)
+        plt.close(fig)
+
+    figure("frame_omega.png", "Angular velocity of the inner frames (cf. Fig. 7)", "omega [rad/s]",
+           [(f"frame{k}.omega{c}", f"frame {k}, omega{c}") for k in (1, 2) for c in (1, 2, 3)])
+    figure("tip_x1.png", "Tip position along x1 (cf. Fig. 8)", "tip x1 [m]", [("tip.x1", "tip.x1")])
+    figure("root_force.png", "Root force, fixed frame (cf. Fig. 9)", "force [N]",
+           [("root.F1", "F1"), ("root.F2", "F2"), ("root.F3", "F3")])
+
+    i10, i20 = np.argmin(abs(t - 10)), np.argmin(abs(t - 20))
+    after = (t > 20 + 1e-9)
+    print(f"simulated 0-{t[-1]:g} s in {wall:.2f} s wall time ({len(t) - 1} communication steps)")
+    print(f"rotor speed at 10 s: {r['rotor.speed'][i10]:.4f} rad/s (paper: about 1.6)")
+    print(f"root.F1 at 20 s: {r['root.F1'][i20]:.4g} N (P1 = 1.5e5 N)")
+    if after.any():
+        print(f"mean root.F1 for t > 20 s: {r['root.F1'][after].mean():.4g} N")
+    print(f"wrote {csv}, {out / 'tip_x1.png'}, {out / 'root_force.png'}, {out / 'frame_omega.png'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,95 @@
+//! The committed model description and README table must equal what the variable table generates, and
+//! the generated XML must say what the table says (read back with quick-xml, independently of the writer).
+
+use fmu_build::*;
+use flexblade::fmi2::variables::{Causality, VARIABLES};
+use quick_xml::Reader;
+use quick_xml::events::Event;
+
+#[test]
+fn committed_model_description_is_up_to_date() {
+    let committed = std::fs::read_to_string(committed_model_description()).expect("modelDescription/modelDescription.xml exists");
+    assert!(
+        committed == model_description_xml(),
+        "modelDescription/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update`"
+    );
+}
+
+#[test]
+fn readme_variable_table_is_up_to_date() {
+    let readme = std::fs::read_to_string(workspace_root().join("README.md")).expect("README.md exists");
+    let regenerated = readme_with_table(&readme).expect("README has the variable-table markers");
+    assert!(regenerated == readme, "README variable table is stale: run `cargo run --release -p fmu-build -- --update`");
+}
+
+/// (name, valueReference, causality, start, unit) of every ScalarVariable, in order.
+fn parse(xml: &str) -> (String, Vec<(String, u32, String, Option<String>, Option<String>)>) {
+    let mut r = Reader::from_str(xml);
+    let mut guid = String::new();
+    let mut vars = Vec::new();
+    loop {
+        match r.read_event().unwrap() {
+            Event::Eof => break,
+            Event::Start(e) | Event::Empty(e) => {
+                let attr = |k: &str| {
+                    e.attributes().flatten().find(|a| a.key.as_ref() == k.as_bytes()).map(|a| a.unescape_value().unwrap().into_owned())
+                };
+                match e.name().as_ref() {
+                    b"fmiModelDescription" => guid = attr("guid").unwrap(),
+                    b"ScalarVariable" => vars.push((
+                        attr("name").unwrap(),
+                        attr("valueReference").unwrap().parse().unwrap(),
+                        attr("causality").unwrap(),
+                        None,
+                        None,
+                    )),
+                    b"Real" | b"Integer" | b"Boolean" | b"String" => {
+                        let last = vars.last_mut().unwrap();
+                        last.3 = attr("start");
+                        last.4 = attr("unit");
+                    }
+                    _ => {}
+                }
+            }
+            _ => {}
+        }
+    }
+    (guid, vars)
+}
+
+#[test]
+fn generated_xml_agrees_with_the_table() {
+    let (guid, vars) = parse(&model_description_xml());
+    assert_eq!(guid, flexblade::fmi2::guid());
+    assert_eq!(vars.len(), VARIABLES.len());
+    for (v, (name, vr, causality, start, unit)) in VARIABLES.iter().zip(&vars) {
+        assert_eq!((v.name, v.vr), (name.as_str(), *vr));
+        assert_eq!(start.clone(), v.start().map(|s| s.to_xml()), "{name}");
+        assert_eq!(unit.as_deref(), v.unit, "{name}");
+        let expected = match v.causality() {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        };
+        assert_eq!(causality, expected);
+    }
+    // Start values of Real parameters read back as the binary's defaults, bit for bit.
+    for (v, (_, _, _, start, _)) in VARIABLES.iter().zip(&vars) {
+        if let Some(flexblade::fmi2::variables::Value::Real(x)) = v.start() {
+            assert_eq!(start.as_ref().unwrap().parse::<f64>().unwrap().to_bits(), x.to_bits(), "{}", v.name);
+        }
+    }
+}
+
+#[test]
+fn model_structure_indices() {
+    let (outputs, initial) = model_structure();
+    for i in &outputs {
+        assert_eq!(VARIABLES[i - 1].causality(), Causality::Output);
+    }
+    assert_eq!(outputs.len(), VARIABLES.iter().filter(|v| v.causality() == Causality::Output).count());
+    let n_dof = VARIABLES.iter().position(|v| v.name == "n_dof").unwrap() + 1;
+    assert!(initial.contains(&n_dof));
+    assert!(initial.windows(2).all(|w| w[0] < w[1]), "InitialUnknowns in variable order");
+}

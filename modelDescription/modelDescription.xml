@@ -1,0 +1,364 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{2da4baa3-bcfd-b588-89fa-679801df5059}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logCalls" description="Every FMI function call with its arguments (debug logging only)"/>
+    <Category name="logSolver" description="Informational messages of the solver: substep retries, frame updates, setup (debug logging only)"/>
+    <Category name="logStatusWarning" description="Warnings (always on unless switched off with fmi2SetDebugLogging)"/>
+    <Category name="logStatusError" description="The reason of every call that returns fmi2Error (always on unless switched off with fmi2SetDebugLogging)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="30.0" stepSize="0.02"/>
+  <ModelVariables>
+    <ScalarVariable name="blade_file" valueReference="0" description="Blade table file (flexblade CSV format). Empty: the built-in paper blade of Section 5. Otherwise an absolute path, or a path relative to the FMU&apos;s resources directory, then to the current directory" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="root_joint" valueReference="1" description="Root joint: 1 hinge about the fixed x1 axis (Section 5), 2 clamped, 3 hinge with prescribed rotor speed (input rotor_speed_in)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="substructures" valueReference="2" description="Number of substructures along the blade, each with its own moving frame" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2" min="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="elements" valueReference="3" description="Beam elements per substructure" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="10" min="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="reduction" valueReference="4" description="Model reduction: 0 full FE model, 1 Craig-Bampton fixed-fixed, 2 fixed-free (only 0 is available yet)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="modes" valueReference="5" description="Fixed-interface normal modes kept per substructure, inner to outer: N integers, one integer for all, or &apos;all&apos;. Empty: the paper&apos;s choice (&apos;3,12&apos; for reduction 1, &apos;9,12&apos; for reduction 2 with 2 substructures, otherwise 12 each). Unused with reduction 0" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha" valueReference="6" description="Newmark numerical damping alpha (Eq. 39)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.08" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="dt" valueReference="7" description="Largest internal time step; a communication step h is split into ceil(h/dt - 1e-9) equal substeps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.02" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="newton_tol" valueReference="8" description="Relative Newton tolerance on residual and increment" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-8" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_iterations" valueReference="9" description="Newton iteration cap per step (frame updates included)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="30" min="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio" valueReference="10" description="Stiffness-proportional structural damping ratio at damping_omega" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_omega" valueReference="11" description="Reference circular frequency of damping_ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="5.15" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity.x1" valueReference="12" description="Gravity, fixed-frame x1 component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity.x2" valueReference="13" description="Gravity, fixed-frame x2 component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity.x3" valueReference="14" description="Gravity, fixed-frame x3 component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="scene_load" valueReference="15" description="Apply the Section 5 load of Eq. 55 at load_radius" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="P0" valueReference="16" description="Eq. 55: edgewise speed-up force amplitude (negative, so that the rotor speeds up in +x1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="-35000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1" valueReference="17" description="Eq. 55: flapwise force along x1 after the ramp" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="150000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p" valueReference="18" description="Eq. 55: relative amplitude of the harmonic part of the flapwise force" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t1" valueReference="19" description="Eq. 55: end of the edgewise speed-up" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="10.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t2" valueReference="20" description="Eq. 55: end of the flapwise ramp; must be &gt; t1 (checked at initialization)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="20.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega_n" valueReference="21" description="Eq. 55: nominal rotor speed, the frequency of the harmonic flapwise part" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_radius" valueReference="22" description="Radius from the root along the blade where the scene load and F_ext act; must lie on the blade (checked at initialization)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="29.12" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="update_frames" valueReference="23" description="Update the moving frames of the substructures (Eqs. 41-54)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame_update_tol" valueReference="24" description="Update a frame only when its gap max(|u_A|, |u_B|) exceeds this; 0 updates every step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="geometric_stiffness" valueReference="25" description="Include the centrifugal geometric stiffness Kg (Eq. 9)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_speed0" valueReference="26" description="Initial rotor speed about x1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="azimuth0" valueReference="27" description="Initial rotor azimuth about x1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_dof" valueReference="28" description="Number of generalized coordinates integrated, without the Lagrange multipliers (132 for the Section 5 full model)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext.x1" valueReference="29" description="External point force at load_radius, fixed-frame x1 component, added to the scene load; held over the communication step" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext.x2" valueReference="30" description="External point force at load_radius, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext.x3" valueReference="31" description="External point force at load_radius, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_torque" valueReference="32" description="Torque on the blade root about +x1 (a generator torque is negative); held over the communication step" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_speed_in" valueReference="33" description="Prescribed rotor speed (root_joint = 3 only), linearly interpolated over the communication step from its previous value" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.x1" valueReference="34" description="Global tip position, fixed-frame x1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.x2" valueReference="35" description="Global tip position, fixed-frame x2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.x3" valueReference="36" description="Global tip position, fixed-frame x3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.flap" valueReference="37" description="Tip deflection relative to the rigid blade along the root frame&apos;s x1 (flapwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.edge" valueReference="38" description="Tip deflection relative to the rigid blade along the root frame&apos;s x2 (edgewise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.F1" valueReference="39" description="Force the blade exerts on the hub, fixed-frame x1 (a Lagrange multiplier; about +P1 at t = 20 s in Section 5)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.F2" valueReference="40" description="Force the blade exerts on the hub, fixed-frame x2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.F3" valueReference="41" description="Force the blade exerts on the hub, fixed-frame x3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.M1" valueReference="42" description="Moment the blade exerts on the hub about the root point, fixed-frame x1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.M2" valueReference="43" description="Moment the blade exerts on the hub about the root point, fixed-frame x2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.M3" valueReference="44" description="Moment the blade exerts on the hub about the root point, fixed-frame x3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.M_flap" valueReference="45" description="Root flapwise bending moment, about the root frame&apos;s x2 axis" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.M_edge" valueReference="46" description="Root edgewise bending moment, about the root frame&apos;s x1 axis" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="47" description="Kinetic energy of the blade" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.strain" valueReference="48" description="Elastic strain energy, summed over the substructures" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="work.external" valueReference="49" description="Work done by the external loads since t = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.damping" valueReference="50" description="Energy dissipated by structural damping since t = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.angular_momentum" valueReference="51" description="Angular momentum about x1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.speed" valueReference="52" description="Rotor speed: hinge rotation rate about x1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.azimuth" valueReference="53" description="Rotor azimuth: hinge angle about x1, unwrapped" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.theta1" valueReference="54" description="Rotation pseudovector of the innermost moving frame, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.theta2" valueReference="55" description="Rotation pseudovector of the innermost moving frame, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.theta3" valueReference="56" description="Rotation pseudovector of the innermost moving frame, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.omega1" valueReference="57" description="Angular velocity of the innermost moving frame, moving-frame component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.omega2" valueReference="58" description="Angular velocity of the innermost moving frame, moving-frame component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.omega3" valueReference="59" description="Angular velocity of the innermost moving frame, moving-frame component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.alpha1" valueReference="60" description="Angular acceleration of the innermost moving frame, moving-frame component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.alpha2" valueReference="61" description="Angular acceleration of the innermost moving frame, moving-frame component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame1.alpha3" valueReference="62" description="Angular acceleration of the innermost moving frame, moving-frame component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.theta1" valueReference="63" description="Rotation pseudovector of the second moving frame, component 1 (frame1 with one substructure)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.theta2" valueReference="64" description="Rotation pseudovector of the second moving frame, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.theta3" valueReference="65" description="Rotation pseudovector of the second moving frame, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.omega1" valueReference="66" description="Angular velocity of the second moving frame, moving-frame component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.omega2" valueReference="67" description="Angular velocity of the second moving frame, moving-frame component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.omega3" valueReference="68" description="Angular velocity of the second moving frame, moving-frame component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.alpha1" valueReference="69" description="Angular acceleration of the second moving frame, moving-frame component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.alpha2" valueReference="70" description="Angular acceleration of the second moving frame, moving-frame component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame2.alpha3" valueReference="71" description="Angular acceleration of the second moving frame, moving-frame component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="constraint_residual" valueReference="72" description="Largest constraint residual after the last step (rotation constraints scaled by the blade length)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame_gap" valueReference="73" description="Largest frame gap max(|u_A|, |u_B|) after the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="newton_iterations" valueReference="74" description="Newton iterations of the last communication step (all its substeps)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="frame_updates" valueReference="75" description="Frame updates of the last communication step (all its substeps)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="29"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Runs every test of flexblade: builds the FMU, runs the Rust tests of the whole workspace, then the fmpy
+# end-to-end suite (pytest) against target/fmu/flexblade.fmu. Exits non-zero if anything fails, including
+# a pytest run that collects no test (pytest's exit code 5).
+set -uo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+failed=()
+
+echo "== building the FMU (cargo run --release -p fmu-build)"
+if ! cargo run --release -p fmu-build; then
+    echo "run_all: building the FMU failed" >&2
+    exit 1
+fi
+
+echo "== cargo test --workspace --release"
+cargo test --workspace --release || failed+=("cargo test")
+
+echo "== python environment"
+if ! bash tests/setup_venv.sh; then
+    echo "run_all: setting up the Python environment failed" >&2
+    exit 1
+fi
+
+echo "== pytest tests/"
+"$root/.venv/bin/python" -m pytest tests/ -q -p no:cacheprovider "$@"
+rc=$?
+if [ "$rc" -eq 5 ]; then
+    echo "run_all: pytest collected no test" >&2
+    failed+=("pytest (no test collected)")
+elif [ "$rc" -ne 0 ]; then
+    failed+=("pytest (exit $rc)")
+fi
+
+if [ "${#failed[@]}" -ne 0 ]; then
+    echo "run_all: FAILED: ${failed[*]}" >&2
+    exit 1
+fi
+echo "run_all: all tests passed"

@@ -4,7 +4,7 @@ use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig};
 fn main() {
     let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().unwrap()).collect();
     let (alpha, dt, t_end, upd) = (a[0], a[1], a[2], a[3] != 0.0);
-    let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, update_frames: upd, ..SceneConfig::default() };
+    let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, update_frames: upd, ..SceneConfig::full_fe() };
     let mut s = Scene::new(&cfg).unwrap();
     let (_f, modes) = s.fixed_base_modes(0.0).unwrap();
     let n = s.n_dof();

@@ -25,6 +25,9 @@ fn main() {
             "newton_tol" => cfg.newton_tol = f(),
             "damping_ratio" => cfg.damping_ratio = f(),
             "every" => every = f() as usize,
+            "frame_update_tol" => cfg.frame_update_tol = f(),
+            "reduction" => cfg.reduction = flexblade::scene::Reduction::from_code(f() as i64).unwrap(),
+            "modes" => cfg.modes = v.to_string(),
             _ => panic!("unknown key '{k}'"),
         }
     }

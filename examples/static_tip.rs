@@ -11,7 +11,7 @@ use flexblade::analysis::{constraint_jacobian, null_space};
 use flexblade::scene::{RootJoint, Scene, SceneConfig};
 
 fn main() {
-    let mut cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, ..SceneConfig::default() };
+    let mut cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, ..SceneConfig::full_fe() };
     let mut f = [0.0; 3];
     for arg in std::env::args().skip(1) {
         let (k, v) = arg.split_once('=').expect("key=value");

@@ -430,32 +430,41 @@ impl System {
     fn update_frame(&self, k: usize, s: &mut State) {
         let b = &self.model.bodies[k];
         let old = s.frames[k];
-        let ma = self.motion(k, &b.node_a, 0.0, s);
-        let mb = self.motion(k, &b.node_b, b.length, s);
-        let new = old.updated(&ma, &mb);
-        let dtheta = spurrier(&(old.r.transpose() * new.r));
-        let shift = ma.x;
         let off = self.model.offsets[k];
-        for node in 0..b.mesh.nodes() {
-            let o = Observer::fe_node(node);
-            let s3 = b.mesh.node_s3(node);
-            let m = self.motion(k, &o, s3, s);
+        // FE nodal values (y = A w for a reduced body).
+        let (y, yd, ydd) = (b.to_fe(&s.z[off..off + b.n]), b.to_fe(&s.zd[off..off + b.n]), b.to_fe(&s.zdd[off..off + b.n]));
+        let node = |j: usize, s3: f64| {
+            let v3 = |x: &[f64], o: usize| Vector3::new(x[6 * j + o], x[6 * j + o + 1], x[6 * j + o + 2]);
+            NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(&y, 0), xd: v3(&yd, 0), xdd: v3(&ydd, 0), phi: v3(&y, 3), phid: v3(&yd, 3), phidd: v3(&ydd, 3) }
+        };
+        let nodes = b.mesh.nodes();
+        let new = old.updated(&node(0, 0.0), &node(nodes - 1, b.length));
+        let dtheta = spurrier(&(old.r.transpose() * new.r));
+        let shift = node(0, 0.0).x;
+        let (mut y2, mut yd2, mut ydd2) = (y.clone(), yd.clone(), ydd.clone());
+        for j in 0..nodes {
+            let s3 = b.mesh.node_s3(j);
+            let m = node(j, s3);
             let (p, v, a) = old.point_kinematics(&m);
             let (q, wq, aq) = old.point_rotation(&m);
             let m2 = new.relative_motion(&p, &v, &a, &q, &wq, &aq);
             let sv = Vector3::new(0.0, 0.0, s3);
             let u = m.x - sv - shift - dtheta.cross(&sv);
             let phi = m.phi - dtheta;
-            let i = off + 6 * node;
             for c in 0..3 {
-                s.z[i + c] = u[c];
-                s.zd[i + c] = m2.xd[c];
-                s.zdd[i + c] = m2.xdd[c];
-                s.z[i + 3 + c] = phi[c];
-                s.zd[i + 3 + c] = m2.phid[c];
-                s.zdd[i + 3 + c] = m2.phidd[c];
+                y2[6 * j + c] = u[c];
+                yd2[6 * j + c] = m2.xd[c];
+                ydd2[6 * j + c] = m2.xdd[c];
+                y2[6 * j + 3 + c] = phi[c];
+                yd2[6 * j + 3 + c] = m2.phid[c];
+                ydd2[6 * j + 3 + c] = m2.phidd[c];
             }
         }
+        // Back to the body's coordinates; for a reduced body the M-orthogonal projection (exact for a
+        // complete basis).
+        b.from_fe(&y2, &mut s.z[off..off + b.n]);
+        b.from_fe(&yd2, &mut s.zd[off..off + b.n]);
+        b.from_fe(&ydd2, &mut s.zdd[off..off + b.n]);
         s.frames[k] = new;
     }
 

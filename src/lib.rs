@@ -8,6 +8,7 @@
 pub mod analysis;
 pub mod assembly;
 pub mod beam;
+pub mod cms;
 pub mod dynamics;
 pub mod error;
 pub mod fmi2;

@@ -129,6 +129,8 @@ pub struct Substructure {
     pub node_b: Observer,
     /// The FE mesh behind the coordinates.
     pub mesh: FeMesh,
+    /// For a reduced substructure, the basis y = A w.
+    pub basis: Option<Box<crate::cms::Basis>>,
 }
 
 /// Index of the pair (p, q), p < q, in `s_sym` / `s_skew`.
@@ -229,6 +231,36 @@ impl Substructure {
             node_a: Observer::fe_node(0),
             node_b: Observer::fe_node(elements),
             mesh,
+            basis: None,
+        }
+    }
+
+    /// Observer of the body's coordinates at reference position s3 (through A for a reduced body).
+    pub fn point_observer(&self, s3: f64) -> Observer {
+        let o = self.mesh.observer(s3);
+        match &self.basis {
+            Some(b) => crate::cms::project_observer(&o, &b.a),
+            None => o,
+        }
+    }
+
+    /// FE nodal values y = A w of coordinates x (a copy for an FE body).
+    pub fn to_fe(&self, x: &[f64]) -> Vec<f64> {
+        match &self.basis {
+            Some(b) => (0..b.a.nrows()).map(|i| (0..b.a.ncols()).map(|j| b.a[(i, j)] * x[j]).sum()).collect(),
+            None => x.to_vec(),
+        }
+    }
+
+    /// Coordinates from FE nodal values: w = m⁻¹ Aᵀ M y (exact for y in the span of A).
+    pub fn from_fe(&self, y: &[f64], out: &mut [f64]) {
+        match &self.basis {
+            Some(b) => {
+                for (j, o) in out.iter_mut().enumerate() {
+                    *o = (0..y.len()).map(|i| b.projector[(j, i)] * y[i]).sum();
+                }
+            }
+            None => out.copy_from_slice(y),
         }
     }
 

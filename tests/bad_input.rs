@@ -52,7 +52,7 @@ fn malformed_blade_tables_are_rejected_with_their_location() {
 fn a_diverging_step_is_an_error_and_leaves_the_scene_unchanged() {
     // A 1e12 N flap load cannot be followed by a linear substructure in one 0.02 s step: Newton
     // fails, the retries with smaller substeps fail, and the error carries the time.
-    let mut scene = Scene::new(&SceneConfig { max_iterations: 8, ..SceneConfig::default() }).unwrap();
+    let mut scene = Scene::new(&SceneConfig { max_iterations: 8, ..SceneConfig::full_fe() }).unwrap();
     for _ in 0..5 {
         scene.advance(0.02, &Inputs::default()).unwrap();
     }
@@ -78,7 +78,7 @@ fn a_diverging_step_is_an_error_and_leaves_the_scene_unchanged() {
 
 #[test]
 fn a_saved_state_restores_into_a_fresh_scene_bit_for_bit() {
-    let cfg = SceneConfig::default();
+    for cfg in [SceneConfig::full_fe(), SceneConfig::default()] {
     let mut a = Scene::new(&cfg).unwrap();
     for _ in 0..20 {
         a.advance(0.02, &Inputs::default()).unwrap();
@@ -91,4 +91,5 @@ fn a_saved_state_restores_into_a_fresh_scene_bit_for_bit() {
     }
     assert_eq!(a.outputs(), b.outputs());
     assert!(b.set_state_vector(&[1.0, 2.0]).is_err());
+    }
 }

@@ -6,7 +6,7 @@ use flexblade::newmark::Newmark;
 use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig};
 
 fn config(alpha: f64, dt: f64) -> SceneConfig {
-    SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..SceneConfig::default() }
+    SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..SceneConfig::full_fe() }
 }
 
 /// A scene started in the first fixed-base mode with 0.1 m along x̄1 at the tip; returns it and ω1.

@@ -97,7 +97,7 @@ fn run(substructures: usize) -> Run {
         scene_load: false,
         load_radius: l,
         update_frames: true,
-        ..SceneConfig::default()
+        ..SceneConfig::full_fe()
     };
     let mut scene = Scene::new(&cfg).unwrap();
     let start = Instant::now();

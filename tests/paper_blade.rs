@@ -103,7 +103,7 @@ fn fixed_base_frequencies_on_one_body() {
 #[test]
 fn fixed_base_frequencies_through_the_scene() {
     // Section 5's 2 x 10 elements with a clamped root: 6 root + 6 interface constraints.
-    let cfg = SceneConfig { root_joint: RootJoint::Clamped, ..SceneConfig::default() };
+    let cfg = SceneConfig { root_joint: RootJoint::Clamped, ..SceneConfig::full_fe() };
     let scene = Scene::new(&cfg).unwrap();
     assert_eq!(scene.system().model.n_constraints(), 12, "constraints of a clamped 2-substructure blade");
     assert_eq!(scene.n_dof(), 132, "FE DOF of 2 x 10 elements");

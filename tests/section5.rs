@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 fn run() -> &'static Vec<Outputs> {
     static RUN: OnceLock<Vec<Outputs>> = OnceLock::new();
     RUN.get_or_init(|| {
-        let cfg = SceneConfig::default();
+        let cfg = SceneConfig::full_fe();
         let mut scene = Scene::new(&cfg).expect("Section 5 scene");
         assert_eq!(scene.n_dof(), 132);
         let mut out = vec![scene.outputs()];

@@ -24,6 +24,28 @@ impl RootJoint {
     }
 }
 
+/// The model of each substructure (Section 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reduction {
+    /// The full FE model.
+    Full = 0,
+    /// Craig-Bampton: constraint modes plus fixed-fixed interface modes.
+    FixedFixed = 1,
+    /// Constraint modes plus fixed-free interface modes.
+    FixedFree = 2,
+}
+
+impl Reduction {
+    pub fn from_code(code: i64) -> Result<Self, SolverError> {
+        match code {
+            0 => Ok(Reduction::Full),
+            1 => Ok(Reduction::FixedFixed),
+            2 => Ok(Reduction::FixedFree),
+            _ => Err(SolverError::param("reduction", format!("{code} is not one of 0 (full FE), 1 (fixed-fixed), 2 (fixed-free)"))),
+        }
+    }
+}
+
 /// Where the blade's section table comes from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum BladeSource {
@@ -99,6 +121,21 @@ pub struct SceneConfig {
     pub geometric_stiffness: bool,
     /// Initial rotor speed about x̄1, rad/s. (default: 0)
     pub rotor_speed0: f64,
+    /// Model of every substructure. (default: full FE; the paper's fixed-fixed 33-DOF model becomes
+    /// the default once it is stable with frames updated every step, see issue 4)
+    pub reduction: Reduction,
+    /// Overrides `reduction` per substructure, inner to outer, e.g. "ff,full,fr". (default: empty)
+    pub reduction_per_substructure: String,
+    /// Fixed-interface modes per reduced substructure: N integers (inner to outer), one integer for
+    /// all, or "all"; empty means the paper's choice ("3,12" fixed-fixed, "9,12" fixed-free with two
+    /// substructures), else 12 each. (default: empty)
+    pub modes: String,
+    /// Keep the modes below this circular frequency instead (Eq. 26), rad/s; 0 = off. (default: 0)
+    pub mode_cutoff: f64,
+    /// Rotor speed at which the modes are computed (Eq. 56), rad/s; None means Omega_n. (default: None)
+    pub modes_omega: Option<f64>,
+    /// Leave torsion-dominated modes out of the mode set. (default: false)
+    pub skip_torsion_modes: bool,
     /// Initial rotor azimuth about x̄1, rad. (default: 0)
     pub azimuth0: f64,
 }
@@ -125,6 +162,12 @@ impl Default for SceneConfig {
             geometric_stiffness: true,
             rotor_speed0: 0.0,
             azimuth0: 0.0,
+            reduction: Reduction::Full,
+            reduction_per_substructure: String::new(),
+            modes: String::new(),
+            mode_cutoff: 0.0,
+            modes_omega: None,
+            skip_torsion_modes: false,
         }
     }
 }
@@ -189,9 +232,82 @@ impl SceneConfig {
         if self.frame_update_tol < 0.0 {
             return Err(SolverError::param("frame_update_tol", format!("{} must be >= 0 m", self.frame_update_tol)));
         }
+        finite("mode_cutoff", self.mode_cutoff)?;
+        if self.mode_cutoff < 0.0 {
+            return Err(SolverError::param("mode_cutoff", format!("{} must be >= 0 rad/s (0 = off)", self.mode_cutoff)));
+        }
+        if self.mode_cutoff > 0.0 && !self.modes.trim().is_empty() {
+            return Err(SolverError::param("mode_cutoff", "set either modes or mode_cutoff, not both"));
+        }
+        if let Some(w) = self.modes_omega {
+            finite("modes_omega", w)?;
+        }
+        self.reductions()?;
+        self.mode_selections()?;
         finite("rotor_speed0", self.rotor_speed0)?;
         finite("azimuth0", self.azimuth0)?;
         Ok(())
+    }
+}
+
+impl SceneConfig {
+    /// The Section 5 scene with the full FE model (132 DOF).
+    pub fn full_fe() -> Self {
+        SceneConfig { reduction: Reduction::Full, ..SceneConfig::default() }
+    }
+
+    /// The model of each substructure, inner to outer.
+    pub fn reductions(&self) -> Result<Vec<Reduction>, SolverError> {
+        let spec = self.reduction_per_substructure.trim();
+        if spec.is_empty() {
+            return Ok(vec![self.reduction; self.substructures]);
+        }
+        let v: Vec<Reduction> = spec
+            .split(',')
+            .map(|t| match t.trim() {
+                "full" | "fe" | "0" => Ok(Reduction::Full),
+                "ff" | "1" => Ok(Reduction::FixedFixed),
+                "fr" | "2" => Ok(Reduction::FixedFree),
+                o => Err(SolverError::param("reduction_per_substructure", format!("'{o}' is not one of full, ff, fr"))),
+            })
+            .collect::<Result<_, _>>()?;
+        if v.len() != self.substructures {
+            return Err(SolverError::param("reduction_per_substructure", format!("{} entries for {} substructures", v.len(), self.substructures)));
+        }
+        Ok(v)
+    }
+
+    /// The mode selection of each substructure (ignored for full ones), inner to outer.
+    pub fn mode_selections(&self) -> Result<Vec<crate::cms::ModeSelection>, SolverError> {
+        use crate::cms::ModeSelection as M;
+        let nb = self.substructures;
+        if self.mode_cutoff > 0.0 {
+            return Ok(vec![M::Cutoff(self.mode_cutoff); nb]);
+        }
+        let text = self.modes.trim();
+        if text.is_empty() {
+            let paper = match (self.reduction_per_substructure.trim().is_empty(), self.reduction, nb) {
+                (true, Reduction::FixedFixed, 2) => Some([3, 12]),
+                (true, Reduction::FixedFree, 2) => Some([9, 12]),
+                _ => None,
+            };
+            return Ok(match paper {
+                Some(p) => p.iter().map(|&c| M::Count(c)).collect(),
+                None => vec![M::Count(12); nb],
+            });
+        }
+        if text.eq_ignore_ascii_case("all") {
+            return Ok(vec![M::All; nb]);
+        }
+        let counts: Vec<usize> = text
+            .split(',')
+            .map(|t| t.trim().parse::<usize>().map_err(|_| SolverError::param("modes", format!("'{}' is not a non-negative integer (or use \"all\")", t.trim()))))
+            .collect::<Result<_, _>>()?;
+        match counts.len() {
+            1 => Ok(vec![M::Count(counts[0]); nb]),
+            n if n == nb => Ok(counts.into_iter().map(M::Count).collect()),
+            n => Err(SolverError::param("modes", format!("{n} counts for {nb} substructures (give one count, {nb} counts, or \"all\")"))),
+        }
     }
 }
 

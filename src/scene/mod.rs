@@ -3,7 +3,7 @@
 pub mod config;
 pub mod outputs;
 
-pub use config::{BladeSource, Inputs, RootJoint, SceneConfig, SceneLoad};
+pub use config::{BladeSource, Inputs, Reduction, RootJoint, SceneConfig, SceneLoad};
 pub use outputs::{FrameOutput, Outputs};
 
 use crate::assembly::{End, Model, Partner, Row};
@@ -61,6 +61,30 @@ impl Scene {
             q_out = Substructure::q3_at_root(&table, r0, ne, le, q_out, hub);
         }
         bodies.reverse();
+        // Reduction (Section 3): constant modes from the Eq. 56 stiffness at modes_omega (Omega_n).
+        let reductions = cfg.reductions()?;
+        let selections = cfg.mode_selections()?;
+        let omega_modes = cfg.modes_omega.unwrap_or(cfg.load.omega_n);
+        let mut messages = Vec::new();
+        for k in 0..nb {
+            let interface = match reductions[k] {
+                Reduction::Full => continue,
+                Reduction::FixedFixed => crate::cms::Interface::FixedFixed,
+                Reduction::FixedFree => crate::cms::Interface::FixedFree,
+            };
+            let spec = crate::cms::ReductionSpec { interface, modes: selections[k], omega_n: omega_modes, geometric_stiffness: cfg.geometric_stiffness, skip_torsion: cfg.skip_torsion_modes };
+            let basis = crate::cms::basis(&bodies[k], &spec, k + 1 == nb).map_err(|e| SolverError::param("modes", format!("substructure {}: {e}", k + 1)))?;
+            messages.push(format!(
+                "substructure {}: {:?}, {} boundary DOF + {} of {} fixed-interface modes at {omega_modes} rad/s: {:?} rad/s",
+                k + 1,
+                interface,
+                basis.boundary.len(),
+                basis.kept.len(),
+                basis.interior,
+                basis.kept.iter().map(|w| (w * 1000.0).round() / 1000.0).collect::<Vec<_>>()
+            ));
+            bodies[k] = crate::cms::reduce(&bodies[k], basis);
+        }
 
         let root = End { body: 0, at_b: false };
         let mut rows: Vec<Row> = (0..3).map(|k| Row::Position { a: root, b: None, k }).collect();
@@ -82,7 +106,7 @@ impl Scene {
         // The load point: the substructure holding load_radius (the inner one at an interface).
         let kb = ((cfg.load_radius / ls).ceil() as usize).clamp(1, nb) - 1;
         let s3 = cfg.load_radius - kb as f64 * ls;
-        let load_point = PointLoad { body: kb, observer: model.bodies[kb].mesh.observer(s3), s3 };
+        let load_point = PointLoad { body: kb, observer: model.bodies[kb].point_observer(s3), s3 };
         let l = &cfg.load;
         let pulse = cfg.scene_load.then_some(ScenePulse { p0: l.p0, p1: l.p1, p: l.p, t1: l.t1, t2: l.t2, omega_n: l.omega_n });
         let mass: f64 = model.bodies.iter().map(|b| b.mass_total).sum();
@@ -134,10 +158,7 @@ impl Scene {
         };
         let mut sys = System::new(model, settings, load_point, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
-        let messages = vec![format!(
-            "flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg",
-            mass
-        )];
+        messages.insert(0, format!("flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg", mass));
         Ok(Scene { cfg: cfg.clone(), sys, state, table, messages })
     }
 

@@ -1,0 +1,205 @@
+//! Component mode synthesis (Section 3): constraint modes plus truncated fixed-interface normal
+//! modes, kept constant over the run, with every matrix and inertia integral projected once.
+
+use crate::modal;
+use crate::profile::ProfileMatrix;
+use crate::substructure::{Observer, Substructure};
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+use nalgebra::Vector3;
+
+/// Which DOF of a substructure are boundary DOF.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// Craig-Bampton fixed-fixed (Section 3.1): both end nodes, or only the inboard node of the
+    /// outermost substructure, whose outer end is free.
+    FixedFixed,
+    /// Fixed-free (Section 3.2): the inboard node only; the first six columns of A are rigid-body modes.
+    FixedFree,
+}
+
+/// How many fixed-interface normal modes to keep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ModeSelection {
+    /// The lowest n modes.
+    Count(usize),
+    /// Every interior mode (the basis is then a complete change of coordinates).
+    All,
+    /// The modes below a threshold circular frequency ω0 (Eq. 26), rad/s.
+    Cutoff(f64),
+}
+
+/// What a reduction asks for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReductionSpec {
+    pub interface: Interface,
+    pub modes: ModeSelection,
+    /// Rotor speed Ωn at which the normal modes are computed, K = Ke + Kg(Ωn) + D([Ωn, 0, 0]) (Eq. 56).
+    pub omega_n: f64,
+    /// Include Kg in the mode stiffness.
+    pub geometric_stiffness: bool,
+    /// Leave out modes dominated by torsion (the paper's mode set had no torsional inertia).
+    pub skip_torsion: bool,
+}
+
+/// The reduction basis of one substructure: y = A w (Eqs. 28-29).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Basis {
+    /// A, FE DOF × reduced DOF, in the FE ordering.
+    pub a: Mat<f64>,
+    /// The M-orthogonal projection back, w = m⁻¹ Aᵀ M y.
+    pub projector: Mat<f64>,
+    /// Boundary FE DOF (the first reduced coordinates, in this order).
+    pub boundary: Vec<usize>,
+    /// Circular frequencies of the kept fixed-interface modes, rad/s.
+    pub kept: Vec<f64>,
+    /// Number of interior DOF (the most modes there are).
+    pub interior: usize,
+}
+
+/// Boundary DOF of a substructure with `nodes` nodes.
+pub fn boundary_dofs(interface: Interface, nodes: usize, outermost: bool) -> Vec<usize> {
+    let mut b: Vec<usize> = (0..6).collect();
+    if interface == Interface::FixedFixed && !outermost {
+        b.extend(6 * (nodes - 1)..6 * nodes);
+    }
+    b
+}
+
+fn sub(a: &Mat<f64>, rows: &[usize], cols: &[usize]) -> Mat<f64> {
+    Mat::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
+}
+
+/// Constraint modes V = −Ke,ee⁻¹ Ke,eb (Eq. 29), from the elastic stiffness alone so that they hold
+/// the rigid-body motions exactly.
+pub fn constraint_modes(ke: &Mat<f64>, boundary: &[usize], interior: &[usize]) -> Mat<f64> {
+    let kee = sub(ke, interior, interior);
+    let keb = sub(ke, interior, boundary);
+    let lu = kee.partial_piv_lu();
+    let mut v = lu.solve(&keb);
+    v *= faer::Scale(-1.0);
+    v
+}
+
+/// The mode stiffness of Eq. 56 on the FE DOF.
+pub fn mode_stiffness(b: &Substructure, omega_n: f64, geometric_stiffness: bool) -> Mat<f64> {
+    let w = Vector3::new(omega_n, 0.0, 0.0);
+    let (d, s) = Substructure::centrifugal_softening_terms(&w);
+    let kg = if geometric_stiffness { omega_n * omega_n } else { 0.0 };
+    let mut k = b.ke.clone();
+    k.set_lincomb(&[(1.0, &b.ke), (kg, &b.kg_unit), (d[0], &b.s_diag[0]), (d[1], &b.s_diag[1]), (d[2], &b.s_diag[2]), (s[0], &b.s_sym[0]), (s[1], &b.s_sym[1]), (s[2], &b.s_sym[2])]);
+    k.to_dense()
+}
+
+/// Builds the basis of an FE substructure.
+pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result<Basis, String> {
+    let n = fe.n;
+    let nodes = n / 6;
+    let boundary = boundary_dofs(spec.interface, nodes, outermost);
+    let interior: Vec<usize> = (0..n).filter(|i| !boundary.contains(i)).collect();
+    let ke = fe.ke.to_dense();
+    let m = fe.mass.to_dense();
+    let v = constraint_modes(&ke, &boundary, &interior);
+    // Fixed-interface normal modes (Eq. 26), Mee-orthonormal, ascending.
+    let k = mode_stiffness(fe, spec.omega_n, spec.geometric_stiffness);
+    let (vals, phi) = modal::generalized_eigen(&sub(&k, &interior, &interior), &sub(&m, &interior, &interior))?;
+    let freqs: Vec<f64> = vals.iter().map(|l| l.max(0.0).sqrt()).collect();
+    let ne = interior.len();
+    // Torsion modes: most of their modal mass on φ3.
+    let torsional: Vec<bool> = (0..ne)
+        .map(|j| {
+            let mut tm = 0.0;
+            for (a, &ia) in interior.iter().enumerate() {
+                if ia % 6 != 5 {
+                    continue;
+                }
+                for (b, &ib) in interior.iter().enumerate() {
+                    if ib % 6 == 5 {
+                        tm += phi[(a, j)] * m[(ia, ib)] * phi[(b, j)];
+                    }
+                }
+            }
+            tm > 0.5
+        })
+        .collect();
+    let candidates: Vec<usize> = (0..ne).filter(|&j| !(spec.skip_torsion && torsional[j])).collect();
+    let chosen: Vec<usize> = match spec.modes {
+        ModeSelection::All => candidates.clone(),
+        ModeSelection::Count(c) => {
+            if c > candidates.len() {
+                return Err(format!("{c} modes asked for, but the substructure has only {} interior modes", candidates.len()));
+            }
+            candidates[..c].to_vec()
+        }
+        ModeSelection::Cutoff(w0) => candidates.iter().copied().filter(|&j| freqs[j] <= w0).collect(),
+    };
+    let nb = boundary.len();
+    let nr = nb + chosen.len();
+    let mut a = Mat::<f64>::zeros(n, nr);
+    for (c, &ib) in boundary.iter().enumerate() {
+        a[(ib, c)] = 1.0;
+        for (r, &ie) in interior.iter().enumerate() {
+            a[(ie, c)] = v[(r, c)];
+        }
+    }
+    for (c, &j) in chosen.iter().enumerate() {
+        for (r, &ie) in interior.iter().enumerate() {
+            a[(ie, nb + c)] = phi[(r, j)];
+        }
+    }
+    let mr = a.transpose() * &m * &a;
+    let projector = mr.partial_piv_lu().solve(&(a.transpose() * &m));
+    Ok(Basis { a, projector, boundary, kept: chosen.iter().map(|&j| freqs[j]).collect(), interior: ne })
+}
+
+fn project(x: &ProfileMatrix, a: &Mat<f64>) -> ProfileMatrix {
+    ProfileMatrix::from_dense(&(a.transpose() * x.to_dense() * a))
+}
+
+fn project_vec(v: &[f64], a: &Mat<f64>) -> Vec<f64> {
+    (0..a.ncols()).map(|j| (0..a.nrows()).map(|i| a[(i, j)] * v[i]).sum()).collect()
+}
+
+/// An observer of FE coordinates composed with y = A w.
+pub fn project_observer(o: &Observer, a: &Mat<f64>) -> Observer {
+    Observer {
+        rows: std::array::from_fn(|r| {
+            let mut row = vec![0.0; a.ncols()];
+            for &(i, v) in &o.rows[r] {
+                for (j, x) in row.iter_mut().enumerate() {
+                    *x += v * a[(i, j)];
+                }
+            }
+            row.into_iter().enumerate().filter(|(_, x)| *x != 0.0).collect()
+        }),
+    }
+}
+
+/// The reduced substructure (Eqs. 30-31): every matrix and inertia integral projected once, so that
+/// a time step costs only in the reduced size. The damping projection is c = Aᵀ C0 A.
+pub fn reduce(fe: &Substructure, basis: Basis) -> Substructure {
+    let a = &basis.a;
+    Substructure {
+        n: a.ncols(),
+        length: fe.length,
+        root_radius: fe.root_radius,
+        mass: project(&fe.mass, a),
+        ke: project(&fe.ke, a),
+        c0: project(&fe.c0, a),
+        kg_unit: project(&fe.kg_unit, a),
+        s_diag: std::array::from_fn(|p| project(&fe.s_diag[p], a)),
+        s_sym: std::array::from_fn(|p| project(&fe.s_sym[p], a)),
+        s_skew: std::array::from_fn(|p| project(&fe.s_skew[p], a)),
+        m0: std::array::from_fn(|p| project_vec(&fe.m0[p], a)),
+        sv: std::array::from_fn(|p| project_vec(&fe.sv[p], a)),
+        tors: project_vec(&fe.tors, a),
+        tors_total: fe.tors_total,
+        mass_total: fe.mass_total,
+        first_moment: fe.first_moment,
+        second_moment: fe.second_moment,
+        node_a: project_observer(&fe.node_a, a),
+        node_b: project_observer(&fe.node_b, a),
+        mesh: fe.mesh.clone(),
+        basis: Some(Box::new(basis)),
+    }
+}

@@ -1,0 +1,151 @@
+//! Craig-Bampton and fixed-free reduction (Section 3): basis properties, exactness of the complete
+//! basis, the Ritz property, and the fixed-base frequencies of the paper's two 33-DOF models.
+
+use faer::Mat;
+use flexblade::cms::{self, Interface, ModeSelection, ReductionSpec};
+use flexblade::scene::{Inputs, Reduction, RootJoint, Scene, SceneConfig};
+use flexblade::substructure::Substructure;
+use flexblade::beam::BladeTable;
+
+fn inner_fe() -> Substructure {
+    // Substructure 1 of the paper blade with the pull of substructure 2 in its Kg.
+    let t = BladeTable::paper();
+    let q = Substructure::q3_at_root(&t, 22.4, 10, 2.24, 0.0, 0.0);
+    Substructure::fe(&t, 0.0, 10, 2.24, q, 0.0, 0.0)
+}
+
+fn spec(interface: Interface, modes: ModeSelection) -> ReductionSpec {
+    ReductionSpec { interface, modes, omega_n: 1.6, geometric_stiffness: true, skip_torsion: false }
+}
+
+#[test]
+fn constraint_modes_hold_rigid_motion_exactly() {
+    // A rigid motion of the boundary nodes, y_b, must give the rigid motion of every interior node
+    // through V (constraint modes from Ke alone).
+    let fe = inner_fe();
+    for iface in [Interface::FixedFixed, Interface::FixedFree] {
+        let b = cms::basis(&fe, &spec(iface, ModeSelection::Count(3)), false).unwrap();
+        let (a, w) = ([0.1, -0.2, 0.05], [0.01, -0.02, 0.03]);
+        let rigid = |node: usize| {
+            let x = [0.0, 0.0, node as f64 * 2.24];
+            let c = [w[1] * x[2] - w[2] * x[1], w[2] * x[0] - w[0] * x[2], w[0] * x[1] - w[1] * x[0]];
+            [a[0] + c[0], a[1] + c[1], a[2] + c[2], w[0], w[1], w[2]]
+        };
+        let mut wv = vec![0.0; b.a.ncols()];
+        for (c, &dof) in b.boundary.iter().enumerate() {
+            wv[c] = rigid(dof / 6)[dof % 6];
+        }
+        for i in 0..fe.n {
+            let y: f64 = (0..b.a.ncols()).map(|j| b.a[(i, j)] * wv[j]).sum();
+            assert!((y - rigid(i / 6)[i % 6]).abs() < 1e-12, "{iface:?}: DOF {i}: {y} against {}", rigid(i / 6)[i % 6]);
+        }
+    }
+}
+
+#[test]
+fn normal_modes_are_mass_orthonormal_and_reduced_mass_is_positive_definite() {
+    let fe = inner_fe();
+    let b = cms::basis(&fe, &spec(Interface::FixedFixed, ModeSelection::Count(10)), false).unwrap();
+    let m = fe.mass.to_dense();
+    let nb = b.boundary.len();
+    let phi = Mat::from_fn(fe.n, 10, |i, j| if b.boundary.contains(&i) { 0.0 } else { b.a[(i, nb + j)] });
+    let g = phi.transpose() * &m * &phi;
+    for i in 0..10 {
+        for j in 0..10 {
+            let want = if i == j { 1.0 } else { 0.0 };
+            assert!((g[(i, j)] - want).abs() < 1e-10, "Φᵀ Mee Φ ({i},{j}) = {}", g[(i, j)]);
+        }
+    }
+    assert!(b.kept.windows(2).all(|w| w[0] <= w[1]), "modes not ascending");
+    let red = cms::reduce(&fe, b);
+    let mr = red.mass.to_dense();
+    for i in 0..red.n {
+        for j in 0..red.n {
+            assert!((mr[(i, j)] - mr[(j, i)]).abs() < 1e-9 * mr[(i, i)].abs().max(1.0));
+        }
+    }
+    assert!(mr.llt(faer::Side::Lower).is_ok(), "reduced mass is not positive definite");
+}
+
+fn clamped(reduction: Reduction, modes: &str) -> Vec<f64> {
+    let cfg = SceneConfig { root_joint: RootJoint::Clamped, reduction, modes: modes.into(), ..SceneConfig::default() };
+    Scene::new(&cfg).unwrap().fixed_base_modes(1.6).unwrap().0
+}
+
+#[test]
+fn fixed_base_frequencies_of_the_paper_models() {
+    let full = clamped(Reduction::Full, "");
+    let ff = clamped(Reduction::FixedFixed, "");
+    let fr = clamped(Reduction::FixedFree, "");
+    for i in 0..3 {
+        let e = ff[i] / full[i] - 1.0;
+        assert!(e.abs() < 1e-3, "fixed-fixed mode {}: {:.4}% ", i + 1, 100.0 * e);
+    }
+    // Fixed-free: incompatible interface, the issue expects about +4.0 % and +2.9 % (torsion kept).
+    for i in 0..2 {
+        let e = fr[i] / full[i] - 1.0;
+        assert!((0.02..=0.06).contains(&e), "fixed-free mode {}: {:.3}%", i + 1, 100.0 * e);
+    }
+}
+
+#[test]
+fn ritz_property_frequencies_fall_as_modes_are_added() {
+    // Adding modes enlarges the Ritz subspace: the lowest three frequencies never rise and stay above
+    // the full model's.
+    let full = clamped(Reduction::Full, "");
+    let mut prev = vec![f64::INFINITY; 3];
+    for m in [1, 2, 3, 5, 8, 12, 20] {
+        let f = clamped(Reduction::FixedFixed, &format!("{m},{m}"));
+        for i in 0..3 {
+            assert!(f[i] >= full[i] * (1.0 - 1e-10), "{m} modes, mode {}: {} below the full {}", i + 1, f[i], full[i]);
+            assert!(f[i] <= prev[i] * (1.0 + 1e-10), "{m} modes, mode {}: {} above {}", i + 1, f[i], prev[i]);
+            prev[i] = f[i];
+        }
+    }
+}
+
+#[test]
+fn complete_basis_reproduces_the_full_model() {
+    // modes = all: the basis is a constant change of coordinates, so the Section 5 response agrees
+    // with the full FE model to the Newton tolerance (checked to 1e-6 of the signal's maximum).
+    for red in [Reduction::FixedFixed, Reduction::FixedFree] {
+        let base = SceneConfig { newton_tol: 1e-12, ..SceneConfig::full_fe() };
+        let mut a = Scene::new(&base).unwrap();
+        let mut b = Scene::new(&SceneConfig { reduction: red, modes: "all".into(), ..base.clone() }).unwrap();
+        assert_eq!(b.n_dof(), 132);
+        let (mut tip, mut f1) = (vec![], vec![]);
+        for _ in 0..1500 {
+            a.advance(0.02, &Inputs::default()).unwrap();
+            b.advance(0.02, &Inputs::default()).unwrap();
+            let (oa, ob) = (a.outputs(), b.outputs());
+            tip.push((oa.tip[0], ob.tip[0]));
+            f1.push((oa.root_force[0], ob.root_force[0]));
+        }
+        for (name, v) in [("tip x1", &tip), ("root F1", &f1)] {
+            let scale = v.iter().map(|p| p.0.abs()).fold(0.0, f64::max);
+            let dev = v.iter().map(|p| (p.0 - p.1).abs()).fold(0.0, f64::max) / scale;
+            assert!(dev < 1e-6, "{red:?}: {name} deviates by {dev:e} of its maximum");
+        }
+    }
+}
+
+#[test]
+fn invalid_mode_requests_are_rejected() {
+    let bad = |cfg: SceneConfig, what: &str| {
+        let e = Scene::new(&cfg).err().unwrap_or_else(|| panic!("accepted: {what}"));
+        assert!(matches!(e, flexblade::SolverError::Parameter { .. }), "{what}: {e}");
+    };
+    let ff = SceneConfig { reduction: Reduction::FixedFixed, ..SceneConfig::default() };
+    bad(SceneConfig { modes: "55,12".into(), ..ff.clone() }, "more modes than interior DOF");
+    bad(SceneConfig { modes: "3,12,4".into(), ..ff.clone() }, "a count list of the wrong length");
+    bad(SceneConfig { modes: "x".into(), ..ff.clone() }, "a non-number");
+    bad(SceneConfig { mode_cutoff: -1.0, ..ff.clone() }, "a negative cutoff");
+    bad(SceneConfig { mode_cutoff: 100.0, modes: "3".into(), ..ff.clone() }, "both modes and cutoff");
+    bad(SceneConfig { reduction_per_substructure: "ff".into(), ..ff.clone() }, "a per-substructure list of the wrong length");
+    // The paper's two models have 33 DOF.
+    assert_eq!(Scene::new(&ff).unwrap().n_dof(), 33);
+    assert_eq!(Scene::new(&SceneConfig { reduction: Reduction::FixedFree, ..SceneConfig::default() }).unwrap().n_dof(), 33);
+    // A mixed model: inner full, outer fixed-free with 12 modes.
+    let mixed = Scene::new(&SceneConfig { reduction_per_substructure: "full,fr".into(), ..SceneConfig::default() }).unwrap();
+    assert_eq!(mixed.n_dof(), 66 + 18);
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{2da4baa3-bcfd-b588-89fa-679801df5059}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{c8b2048a-f4de-6475-5350-8527bd1b5312}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -53,10 +53,10 @@
     <ScalarVariable name="elements" valueReference="3" description="Beam elements per substructure" causality="parameter" variability="fixed" initial="exact">
       <Integer start="10" min="1"/>
     </ScalarVariable>
-    <ScalarVariable name="reduction" valueReference="4" description="Model reduction: 0 full FE model, 1 Craig-Bampton fixed-fixed, 2 fixed-free (only 0 is available yet)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reduction" valueReference="4" description="Model of the substructures (Section 3): 0 full FE model, 1 Craig-Bampton (constraint modes + fixed-fixed interface modes; the outermost substructure, with a free end, has only its inboard boundary), 2 constraint modes + fixed-free interface modes" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="modes" valueReference="5" description="Fixed-interface normal modes kept per substructure, inner to outer: N integers, one integer for all, or &apos;all&apos;. Empty: the paper&apos;s choice (&apos;3,12&apos; for reduction 1, &apos;9,12&apos; for reduction 2 with 2 substructures, otherwise 12 each). Unused with reduction 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="modes" valueReference="5" description="Fixed-interface normal modes kept per reduced substructure, inner to outer: N integers, one integer for all, or &apos;all&apos;. Empty: the paper&apos;s choice (&apos;3,12&apos; for reduction 1, &apos;9,12&apos; for reduction 2 with 2 substructures, otherwise 12 each). Unused with reduction 0" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="alpha" valueReference="6" description="Newmark numerical damping alpha (Eq. 39)" causality="parameter" variability="fixed" initial="exact">
@@ -268,6 +268,15 @@
     </ScalarVariable>
     <ScalarVariable name="frame_updates" valueReference="75" description="Frame updates of the last communication step (all its substeps)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="mode_cutoff" valueReference="76" description="Keep the fixed-interface modes below this circular frequency instead of a count (Eq. 26); 0 = off. Setting it together with modes is an error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="reduction_per_substructure" valueReference="77" description="Model per substructure, inner to outer, e.g. &apos;ff,full,fr&apos; (full, ff = fixed-fixed, fr = fixed-free); overrides reduction when set" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="skip_torsion_modes" valueReference="78" description="Leave torsion-dominated fixed-interface modes out of the mode set (the paper&apos;s mode set had no torsional inertia)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

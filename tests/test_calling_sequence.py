@@ -182,7 +182,7 @@ OUT_OF_RANGE = [
     ("reduction", -1), ("reduction", 3), ("alpha", -0.01), ("alpha", 0.51), ("dt", 0.0), ("dt", -0.02),
     ("newton_tol", 0.0), ("max_iterations", 0), ("damping_ratio", -0.1), ("damping_ratio", 1.0),
     ("damping_omega", 0.0), ("p", -0.1), ("p", 1.1), ("t1", 0.0), ("t2", 5.0), ("t2", 10.0),
-    ("load_radius", -1.0), ("load_radius", 50.0), ("frame_update_tol", -1e-3),
+    ("load_radius", -1.0), ("load_radius", 50.0), ("frame_update_tol", -1e-3), ("mode_cutoff", -1.0),
     ("gravity.x1", float("nan")), ("P0", float("inf")), ("P1", float("nan")), ("Omega_n", float("inf")),
     ("rotor_speed0", float("nan")), ("azimuth0", float("-inf")),
 ]
@@ -201,11 +201,18 @@ def test_every_ranged_parameter_is_covered(md):
     assert ranged <= {n for n, _ in OUT_OF_RANGE}
 
 
-def test_reduction_not_available_yet(fmu_path):
+def test_invalid_mode_request_is_an_error(fmu_path):
     log = Log()
-    with pytest.raises(FMICallException):
-        simulate_fmu(fmu_path, stop_time=0.1, start_values={"reduction": 1}, logger=log)
-    log.assert_error_mentions("'reduction'", "not available yet")
+    with pytest.raises(Exception):
+        simulate_fmu(fmu_path, stop_time=0.1, start_values={"reduction": 1, "modes": "55,12"}, logger=log)
+    log.assert_error_mentions("'modes'", "interior modes")
+
+
+def test_reduced_models_have_the_papers_33_dof(fmu_path):
+    for r in (1, 2):
+        res = simulate_fmu(fmu_path, stop_time=0.1, output_interval=0.02, start_values={"reduction": r}, output=["n_dof", "tip.x1"])
+        assert res["n_dof"][-1] == 33, r
+        assert np.all(np.isfinite(res["tip.x1"]))
 
 
 def test_missing_blade_file(fmu_path):

@@ -462,12 +462,13 @@ mod tests {
     }
 
     #[test]
-    fn reduction_is_refused_at_exit_initialization() {
+    fn an_invalid_mode_request_is_refused_at_exit_initialization() {
         let mut i = instance();
         i.set_integer(&[vr("reduction")], &[2]).unwrap();
+        i.set_string(&[vr("modes")], &["3,12,4"]).unwrap();
         i.enter_initialization_mode().unwrap();
         let e = i.exit_initialization_mode().unwrap_err();
-        assert!(e.contains("not available yet"), "{e}");
+        assert!(e.contains("'modes'"), "{e}");
         assert_eq!(i.core.state, MachineState::InitializationMode);
     }
 

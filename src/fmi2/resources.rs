@@ -65,13 +65,6 @@ pub fn resolve_blade(file: &str, resources: Option<&Path>) -> Result<BladeSource
 
 /// The solver configuration of a parameter set (every range checked, the blade resolved).
 pub fn scene_config(p: &Params, resources: Option<&Path>) -> Result<SceneConfig, SolverError> {
-    if p.reduction != 0 {
-        let kind = if p.reduction == 1 { "Craig-Bampton fixed-fixed" } else { "fixed-free" };
-        return Err(SolverError::param(
-            "reduction",
-            format!("{} ({kind}) is not available yet; only 0 (full FE model) is", p.reduction),
-        ));
-    }
     let mut cfg = p.cfg.clone();
     cfg.blade = resolve_blade(&p.blade_file, resources)?;
     cfg.validate()?;
@@ -104,12 +97,13 @@ mod tests {
     }
 
     #[test]
-    fn reduction_other_than_zero_is_not_available_yet() {
+    fn bad_mode_requests_name_their_parameter() {
         let mut p = Params::default();
-        p.reduction = 1;
+        p.cfg.reduction = crate::scene::Reduction::FixedFixed;
+        p.cfg.modes = "3,12,4".into();
         let e = scene_config(&p, None).unwrap_err().to_string();
-        assert!(e.contains("'reduction'") && e.contains("not available yet"), "{e}");
-        p.reduction = 0;
+        assert!(e.contains("'modes'"), "{e}");
+        p.cfg.modes = String::new();
         p.cfg.load.t2 = 5.0;
         assert!(scene_config(&p, None).unwrap_err().to_string().contains("'t2'"));
     }

@@ -4,25 +4,21 @@
 //! A parameter is bound to a field of [`Params`]: adding one is one line in the table (its start value is
 //! read from `SceneConfig::default()`, so the XML and the binary cannot disagree).
 
-use crate::scene::{FrameOutput, Inputs, Outputs, RootJoint, Scene, SceneConfig};
+use crate::scene::{FrameOutput, Inputs, Outputs, Reduction, RootJoint, Scene, SceneConfig};
 
-/// Every parameter value of an instance, as set through the FMI. Most live in the solver's own
-/// configuration; `blade_file`, `reduction` and `modes` are held here until the configuration has them
-/// (the blade path is resolved against the resources directory when the scene is built).
+/// Every parameter value of an instance, as set through the FMI. All but `blade_file` live in the
+/// solver's own configuration (the blade path is resolved against the resources directory when the
+/// scene is built).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Params {
     pub cfg: SceneConfig,
     /// Blade table file; empty = built-in paper blade.
     pub blade_file: String,
-    /// Model reduction: 0 full FE, 1 Craig-Bampton fixed-fixed, 2 fixed-free (only 0 is available yet).
-    pub reduction: i64,
-    /// Normal modes kept per substructure (passed through untouched until the reduction lands).
-    pub modes: String,
 }
 
 impl Default for Params {
     fn default() -> Self {
-        Params { cfg: SceneConfig::default(), blade_file: String::new(), reduction: 0, modes: String::new() }
+        Params { cfg: SceneConfig::default(), blade_file: String::new() }
     }
 }
 
@@ -328,8 +324,8 @@ pub static VARIABLES: &[Variable] = &[
     var("root_joint", 1, NONE, Range::closed(1.0, 3.0), "Root joint: 1 hinge about the fixed x1 axis (Section 5), 2 clamped, 3 hinge with prescribed rotor speed (input rotor_speed_in)", Binding::Integer { get: |p| p.cfg.root_joint as i64, set: |p, v| if let Ok(j) = RootJoint::from_code(v) { p.cfg.root_joint = j } }),
     var("substructures", 2, NONE, Range::at_least(1.0), "Number of substructures along the blade, each with its own moving frame", int!(cfg.substructures)),
     var("elements", 3, NONE, Range::at_least(1.0), "Beam elements per substructure", int!(cfg.elements)),
-    var("reduction", 4, NONE, Range::closed(0.0, 2.0), "Model reduction: 0 full FE model, 1 Craig-Bampton fixed-fixed, 2 fixed-free (only 0 is available yet)", int!(reduction)),
-    var("modes", 5, NONE, Range::ANY, "Fixed-interface normal modes kept per substructure, inner to outer: N integers, one integer for all, or 'all'. Empty: the paper's choice ('3,12' for reduction 1, '9,12' for reduction 2 with 2 substructures, otherwise 12 each). Unused with reduction 0", string!(modes)),
+    var("reduction", 4, NONE, Range::closed(0.0, 2.0), "Model of the substructures (Section 3): 0 full FE model, 1 Craig-Bampton (constraint modes + fixed-fixed interface modes; the outermost substructure, with a free end, has only its inboard boundary), 2 constraint modes + fixed-free interface modes", Binding::Integer { get: |p| p.cfg.reduction as i64, set: |p, v| if let Ok(r) = Reduction::from_code(v) { p.cfg.reduction = r } }),
+    var("modes", 5, NONE, Range::ANY, "Fixed-interface normal modes kept per reduced substructure, inner to outer: N integers, one integer for all, or 'all'. Empty: the paper's choice ('3,12' for reduction 1, '9,12' for reduction 2 with 2 substructures, otherwise 12 each). Unused with reduction 0", string!(cfg.modes)),
     var("alpha", 6, NONE, Range::closed(0.0, 0.5), "Newmark numerical damping alpha (Eq. 39)", real!(cfg.alpha)),
     var("dt", 7, S, Range::above(0.0), "Largest internal time step; a communication step h is split into ceil(h/dt - 1e-9) equal substeps", real!(cfg.dt)),
     var("newton_tol", 8, NONE, Range::above(0.0), "Relative Newton tolerance on residual and increment", real!(cfg.newton_tol)),
@@ -403,6 +399,10 @@ pub static VARIABLES: &[Variable] = &[
     var("frame_gap", 73, M, Range::ANY, "Largest frame gap max(|u_A|, |u_B|) after the last step", output!(o => o.frame_gap)),
     var("newton_iterations", 74, NONE, Range::ANY, "Newton iterations of the last communication step (all its substeps)", Binding::OutputInteger(|o| o.newton_iterations as i64)),
     var("frame_updates", 75, NONE, Range::ANY, "Frame updates of the last communication step (all its substeps)", Binding::OutputInteger(|o| o.frame_updates as i64)),
+    // ---- parameters added with the reduction (appended, so that earlier value references stay) ----
+    var("mode_cutoff", 76, RADS, Range::at_least(0.0), "Keep the fixed-interface modes below this circular frequency instead of a count (Eq. 26); 0 = off. Setting it together with modes is an error", real!(cfg.mode_cutoff)),
+    var("reduction_per_substructure", 77, NONE, Range::ANY, "Model per substructure, inner to outer, e.g. 'ff,full,fr' (full, ff = fixed-fixed, fr = fixed-free); overrides reduction when set", string!(cfg.reduction_per_substructure)),
+    var("skip_torsion_modes", 78, NONE, Range::ANY, "Leave torsion-dominated fixed-interface modes out of the mode set (the paper's mode set had no torsional inertia)", boolean!(cfg.skip_torsion_modes)),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

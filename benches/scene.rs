@@ -1,23 +1,43 @@
-//! Wall time of the Section 5 scene (full FE model, 132 DOF): per step and for the 0-30 s run,
-//! median of repeats, one thread. `cargo bench --bench scene`.
+//! Wall time of the Section 5 scene (30 s in 1500 steps of 0.02 s), one thread, median of repeats,
+//! for the full FE model and the paper's reduced models, in one run with the same policies.
+//! `cargo bench --bench scene`.
 
-use flexblade::scene::{Inputs, Scene, SceneConfig};
+use flexblade::scene::{Inputs, Reduction, Scene, SceneConfig};
 use std::time::Instant;
 
-fn run(cfg: &SceneConfig) -> f64 {
-    let mut s = Scene::new(cfg).unwrap();
+fn run(cfg: &SceneConfig) -> Result<f64, String> {
+    let mut s = Scene::new(cfg).map_err(|e| e.to_string())?;
+    let steps = (30.0 / cfg.dt).round() as usize;
     let t = Instant::now();
-    for _ in 0..1500 {
-        s.advance(0.02, &Inputs::default()).unwrap();
+    for _ in 0..steps {
+        s.advance(cfg.dt, &Inputs::default()).map_err(|e| e.to_string())?;
     }
-    t.elapsed().as_secs_f64()
+    Ok(t.elapsed().as_secs_f64())
+}
+
+fn median(cfg: &SceneConfig, n: usize) -> Result<f64, String> {
+    let mut v = (0..n).map(|_| run(cfg)).collect::<Result<Vec<_>, _>>()?;
+    v.sort_by(f64::total_cmp);
+    Ok(v[n / 2])
 }
 
 fn main() {
-    let cfg = SceneConfig::default();
-    let mut times: Vec<f64> = (0..5).map(|_| run(&cfg)).collect();
-    times.sort_by(f64::total_cmp);
-    let med = times[2];
-    println!("Section 5 scene, full FE model (132 DOF), 1500 steps of 0.02 s:");
-    println!("  wall time {:.3} s (median of 5), {:.1} us per step, {:.1}x faster than real time", med, med / 1500.0 * 1e6, 30.0 / med);
+    let full = SceneConfig::full_fe();
+    println!("Section 5 scene, 30 s, dt = 0.02 s, alpha = 0.08 (median of 5, one thread)");
+    println!("{:<58} {:>5} {:>9} {:>10} {:>9}", "model", "DOF", "wall s", "us/step", "x real");
+    let cases: Vec<(String, SceneConfig)> = vec![
+        ("full FE, frames updated every step (default)".into(), full.clone()),
+        ("full FE, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..full.clone() }),
+        ("fixed-fixed 3+12 modes, frame_update_tol = 1 mm".into(), SceneConfig { reduction: Reduction::FixedFixed, frame_update_tol: 1e-3, ..full.clone() }),
+        ("fixed-free 9+12 modes, frame_update_tol = 1 mm".into(), SceneConfig { reduction: Reduction::FixedFree, frame_update_tol: 1e-3, ..full.clone() }),
+        ("full FE 2 x 40 elements, frame_update_tol = 1 mm".into(), SceneConfig { elements: 40, frame_update_tol: 1e-3, ..full.clone() }),
+        ("fixed-fixed 2 x 40 elements, frame_update_tol = 1 mm".into(), SceneConfig { elements: 40, reduction: Reduction::FixedFixed, frame_update_tol: 1e-3, ..full.clone() }),
+    ];
+    for (name, cfg) in cases {
+        let dof = Scene::new(&cfg).map(|s| s.n_dof()).unwrap_or(0);
+        match median(&cfg, 5) {
+            Ok(t) => println!("{name:<58} {dof:>5} {t:>9.3} {:>10.1} {:>9.0}", t / 1500.0 * 1e6, 30.0 / t),
+            Err(e) => println!("{name:<58} {dof:>5} failed: {e}"),
+        }
+    }
 }

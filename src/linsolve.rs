@@ -4,7 +4,19 @@
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{LuSymbolicParams, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMat, Triplet};
+use faer::linalg::lu::partial_pivoting::{factor as dense_factor, solve as dense_solve};
 use faer::{Conj, Mat, Par};
+
+/// Dense storage for small or dense systems (a reduced model's K̂ is full): faer's partial-pivoting
+/// LU in place, with preallocated permutations and scratch.
+struct DenseLu {
+    /// Rows rounded up to a multiple of 8 and zeroed, so that the SIMD kernels never read
+    /// uninitialized padding (which, when it holds subnormals, slows the factorization several times).
+    lu: Mat<f64>,
+    values: Vec<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+}
 
 /// K̂ with a fixed pattern. Entries are added in a fixed order (the assembly's), each to a
 /// precomputed slot of the CSC value array, so that refilling and refactoring never allocate.
@@ -17,6 +29,7 @@ pub struct SparseKkt {
     numeric: NumericLu<usize, f64>,
     mem: MemBuffer,
     rhs: Mat<f64>,
+    dense: Option<DenseLu>,
 }
 
 impl std::fmt::Debug for SparseKkt {
@@ -45,8 +58,16 @@ impl SparseKkt {
                 .collect()
         };
         let symbolic = factorize_symbolic_lu(mat.symbolic(), LuSymbolicParams::default()).map_err(|e| format!("symbolic LU: {e:?}"))?;
-        let req = StackReq::any_of(&[symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()), symbolic.solve_in_place_scratch::<f64>(1, Par::Seq)]);
-        Ok(SparseKkt { n, mat, slots, cursor: 0, symbolic, numeric: NumericLu::new(), mem: MemBuffer::new(req), rhs: Mat::zeros(n, 1) })
+        // Dense LU for small systems (the reduced models): about 3x faster than the sparse path there.
+        let use_dense = n <= 64;
+        let req = StackReq::any_of(&[
+            symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
+            dense_factor::lu_in_place_scratch::<usize, f64>(n, n, Par::Seq, Default::default()),
+            dense_solve::solve_in_place_scratch::<usize, f64>(n, 1, Par::Seq),
+        ]);
+        let dense = use_dense.then(|| DenseLu { lu: Mat::zeros(n.next_multiple_of(8), n), values: vec![0.0; n * n], perm: vec![0; n], perm_inv: vec![0; n] });
+        Ok(SparseKkt { n, mat, slots, cursor: 0, symbolic, numeric: NumericLu::new(), mem: MemBuffer::new(req), rhs: Mat::zeros(n, 1), dense })
     }
 
     fn pattern(&self) -> Vec<(usize, usize)> {
@@ -81,6 +102,25 @@ impl SparseKkt {
 
     /// Numeric LU of the current values; then `solve` reuses it until the next factorization.
     pub fn factorize(&mut self) -> Result<(), String> {
+        if let Some(d) = self.dense.as_mut() {
+            let n = self.n;
+            d.values.iter_mut().for_each(|v| *v = 0.0);
+            let s = self.mat.symbolic();
+            let vals = self.mat.val();
+            for j in 0..n {
+                for (k, &i) in s.row_idx_of_col_raw(j).iter().enumerate() {
+                    d.values[j * n + i] = vals[s.col_range(j).start + k];
+                }
+            }
+            let mut lu = d.lu.as_mut().submatrix_mut(0, 0, n, n);
+            for j in 0..n {
+                for i in 0..n {
+                    lu[(i, j)] = d.values[j * n + i];
+                }
+            }
+            dense_factor::lu_in_place(lu, &mut d.perm, &mut d.perm_inv, Par::Seq, MemStack::new(&mut self.mem), Default::default());
+            return Ok(());
+        }
         self.symbolic
             .factorize_numeric_lu(&mut self.numeric, self.mat.as_ref(), Par::Seq, MemStack::new(&mut self.mem), Default::default())
             .map(|_| ())
@@ -92,7 +132,16 @@ impl SparseKkt {
         for (i, v) in x.iter().enumerate() {
             self.rhs[(i, 0)] = *v;
         }
-        // SAFETY of the API: the numeric factorization was made from this symbolic one.
+        if let Some(d) = self.dense.as_ref() {
+            let n = self.n;
+            let lu = d.lu.as_ref().submatrix(0, 0, n, n);
+            let perm = faer::perm::PermRef::new_checked(&d.perm, &d.perm_inv, n);
+            dense_solve::solve_in_place_with_conj(lu, lu, perm, Conj::No, self.rhs.as_mut(), Par::Seq, MemStack::new(&mut self.mem));
+            for (i, v) in x.iter_mut().enumerate() {
+                *v = self.rhs[(i, 0)];
+            }
+            return;
+        }
         let lu = faer::sparse::linalg::lu::LuRef::new_unchecked(&self.symbolic, &self.numeric);
         lu.solve_in_place_with_conj(Conj::No, self.rhs.as_mut(), Par::Seq, MemStack::new(&mut self.mem));
         for (i, v) in x.iter_mut().enumerate() {

@@ -149,3 +149,39 @@ fn invalid_mode_requests_are_rejected() {
     let mixed = Scene::new(&SceneConfig { reduction_per_substructure: "full,fr".into(), ..SceneConfig::default() }).unwrap();
     assert_eq!(mixed.n_dof(), 66 + 18);
 }
+
+/// Deviation of a reduced model from the full one over 12 ≤ t ≤ 30 s: max |reduced − full| / max |full|
+/// for tip x̄1 and root F1 (a pointwise ratio is 0/0 near t = 10 s, where the x̄1 load starts).
+fn deviation(reduction: Reduction) -> (f64, f64) {
+    // frame_update_tol = 1 mm for all three models: with a frame update at every step the truncated
+    // models become unstable after about 22 s at α = 0.08, Δt = 0.02 s (an open point of issue 4);
+    // with updates when the gap exceeds 1 mm the full model itself is unchanged to 0.1 %.
+    let base = SceneConfig { frame_update_tol: 1e-3, ..SceneConfig::full_fe() };
+    let mut a = Scene::new(&base).unwrap();
+    let mut b = Scene::new(&SceneConfig { reduction, ..base.clone() }).unwrap();
+    assert_eq!(b.n_dof(), 33);
+    let (mut tip, mut f1) = (vec![], vec![]);
+    for _ in 0..1500 {
+        a.advance(0.02, &Inputs::default()).unwrap();
+        b.advance(0.02, &Inputs::default()).unwrap();
+        let (oa, ob) = (a.outputs(), b.outputs());
+        tip.push((oa.time, oa.tip[0], ob.tip[0]));
+        f1.push((oa.time, oa.root_force[0], ob.root_force[0]));
+    }
+    let dev = |v: &[(f64, f64, f64)]| {
+        let scale = v.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+        v.iter().filter(|p| p.0 >= 12.0).map(|p| (p.1 - p.2).abs()).fold(0.0, f64::max) / scale
+    };
+    (dev(&tip), dev(&f1))
+}
+
+#[test]
+fn the_papers_two_reduced_models_on_the_section5_scene() {
+    // Paper, Section 5.2: fixed-fixed modes give a response "very close to the full FE model"; with
+    // fixed-free modes "the size of the response is notably changed".
+    let (ff_tip, ff_f1) = deviation(Reduction::FixedFixed);
+    let (fr_tip, fr_f1) = deviation(Reduction::FixedFree);
+    eprintln!("deviation from the full model over 12-30 s: fixed-fixed tip {ff_tip:.2e}, F1 {ff_f1:.2e}; fixed-free tip {fr_tip:.2e}, F1 {fr_f1:.2e}");
+    assert!(ff_tip < 0.02 && ff_f1 < 0.02, "fixed-fixed deviates by {ff_tip} (tip), {ff_f1} (F1)");
+    assert!(fr_tip >= 3.0 * ff_tip && fr_f1 >= 3.0 * ff_f1, "fixed-free {fr_tip}, {fr_f1} against fixed-fixed {ff_tip}, {ff_f1}");
+}

@@ -40,6 +40,7 @@ def main():
     ap.add_argument("--stop", type=float, default=30.0)
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="a parameter or input start value, e.g. --set reduction=0")
+    ap.add_argument("--no-models", action="store_true", help="skip the comparison of the full and reduced models")
     args = ap.parse_args()
     md = read_model_description(args.fmu)
     start_values = {}
@@ -86,6 +87,47 @@ def main():
     if after.any():
         print(f"mean root.F1 for t > 20 s: {r['root.F1'][after].mean():.4g} N")
     print(f"wrote {csv}, {out / 'tip_x1.png'}, {out / 'root_force.png'}, {out / 'frame_omega.png'}")
+    if not args.no_models:
+        compare_models(args.fmu, out, args.stop)
+
+
+def compare_models(fmu, out, stop):
+    """The paper's Figs. 8 and 9: tip x1 and the root multiplier for the full FE model and the two 33-DOF
+    reduced models, and their ratio to the full model. All three use frame_update_tol = 1 mm: with a
+    frame update at every step the truncated models go unstable after about 22 s (an open point)."""
+    models = [(0, "FE model", "-"), (1, "Fixed-fixed modes", "--"), (2, "Fixed-free modes", ":")]
+    runs = {}
+    for red, label, _ in models:
+        runs[red] = simulate_fmu(fmu, stop_time=stop, output_interval=0.02,
+                                 start_values={"reduction": red, "frame_update_tol": 1e-3},
+                                 output=["tip.x1", "root.F1", "n_dof"])
+    t = runs[0]["time"]
+    cols = [t] + [runs[r][c] for r, _, _ in models for c in ("tip.x1", "root.F1")]
+    names = ["time"] + [f"{c}[reduction={r}]" for r, _, _ in models for c in ("tip.x1", "root.F1")]
+    np.savetxt(out / "models.csv", np.column_stack(cols), delimiter=",", header=",".join(names), comments="",
+               fmt="%.10g")
+    late = t >= 10.0
+    for col, fname, title, ylabel in [("tip.x1", "fig8_tip_models.png", "Tip position in x1 (cf. Fig. 8)", "tip x1 [m]"),
+                                      ("root.F1", "fig9_root_models.png", "Lagrange multiplier in x1 at the hub (cf. Fig. 9)", "F1 [N]")]:
+        fig, (a, b) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+        for red, label, ls in models:
+            a.plot(t[late], runs[red][col][late], ls, label=f"{label} ({int(runs[red]['n_dof'][-1])} DOF)", lw=1.2)
+            if red:
+                b.plot(t[late], runs[red][col][late] / runs[0][col][late], ls, label=label, lw=1.2)
+        a.set(title=title, ylabel=ylabel)
+        b.set(xlabel="t [s]", ylabel="normalized by the FE model", ylim=(0.5, 1.5))
+        for ax in (a, b):
+            ax.grid(True, alpha=0.4)
+            ax.legend()
+        fig.tight_layout()
+        fig.savefig(out / fname, dpi=120)
+        plt.close(fig)
+    for red, label, _ in models[1:]:
+        sel = t >= 12.0
+        for col in ("tip.x1", "root.F1"):
+            dev = np.max(np.abs(runs[red][col][sel] - runs[0][col][sel])) / np.max(np.abs(runs[0][col]))
+            print(f"{label}: max deviation of {col} over 12-30 s = {dev:.2e} of the FE model's maximum")
+    print(f"wrote {out / 'models.csv'}, {out / 'fig8_tip_models.png'}, {out / 'fig9_root_models.png'}")
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ use crate::frame::{Frame, NodeMotion, spurrier};
 use crate::newmark::Newmark;
 use crate::substructure::{Observer, dot};
 use crate::linsolve::SparseKkt;
+use crate::loads::SceneLoad;
 use nalgebra::Vector3;
 
 /// Integration and iteration settings.
@@ -38,32 +39,6 @@ pub struct PointLoad {
     pub observer: Observer,
     /// Reference position of the point in the body's frame.
     pub s3: f64,
-}
-
-/// The Eq. 55 load (Section 5).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ScenePulse {
-    pub p0: f64,
-    pub p1: f64,
-    pub p: f64,
-    pub t1: f64,
-    pub t2: f64,
-    pub omega_n: f64,
-}
-
-impl ScenePulse {
-    /// The load at time t: (moving-frame force, fixed-frame force); one of the two is zero.
-    pub fn at(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
-        if t <= self.t1 {
-            let v = 0.5 * self.p0 * (1.0 - (2.0 * std::f64::consts::PI * t / self.t1).cos());
-            (Vector3::new(0.0, v, 0.0), Vector3::zeros())
-        } else if t <= self.t2 {
-            let tau = (t - self.t1) / (self.t2 - self.t1);
-            (Vector3::zeros(), Vector3::new(self.p1 * (2.0 * tau - tau * tau), 0.0, 0.0))
-        } else {
-            (Vector3::zeros(), Vector3::new(self.p1 * (1.0 + self.p * (self.omega_n * (t - self.t2)).cos() - self.p), 0.0, 0.0))
-        }
-    }
 }
 
 /// Loads held over a step.
@@ -165,7 +140,7 @@ pub struct System {
     pub model: Model,
     pub settings: Settings,
     pub load_point: PointLoad,
-    pub pulse: Option<ScenePulse>,
+    pub pulse: Option<SceneLoad>,
     mats: Vec<BodyMatrices>,
     kkt: Option<SparseKkt>,
     rhs: Vec<f64>,
@@ -174,7 +149,7 @@ pub struct System {
 }
 
 impl System {
-    pub fn new(model: Model, settings: Settings, load_point: PointLoad, pulse: Option<ScenePulse>) -> Self {
+    pub fn new(model: Model, settings: Settings, load_point: PointLoad, pulse: Option<SceneLoad>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
         let mut sys = System { model, settings, load_point, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };

@@ -14,6 +14,7 @@ pub mod error;
 pub mod fmi2;
 pub mod frame;
 pub mod linsolve;
+pub mod loads;
 pub mod modal;
 pub mod newmark;
 pub mod profile;

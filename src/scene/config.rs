@@ -1,6 +1,7 @@
 //! The configuration of a simulation scene. `SceneConfig::default()` is the paper's Section 5 example.
 
 use crate::error::SolverError;
+pub use crate::loads::SceneLoad;
 
 /// How the blade root is held (Section 5 uses the hinge).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,29 +58,6 @@ pub enum BladeSource {
     Text { name: String, text: String },
     /// A uniform test blade.
     Uniform(crate::beam::table::UniformBlade),
-}
-
-/// The load of Eq. 55, with every constant a parameter (defaults as in Section 5).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SceneLoad {
-    /// Edgewise speed-up amplitude, N (negative, so that ω1 > 0). (default: -3.5e4)
-    pub p0: f64,
-    /// Flapwise load along x̄1, N. (default: 1.5e5)
-    pub p1: f64,
-    /// Relative harmonic amplitude, in [0, 1]. (default: 0.1)
-    pub p: f64,
-    /// End of the speed-up, s. (default: 10)
-    pub t1: f64,
-    /// End of the flap-load ramp, s. (default: 20)
-    pub t2: f64,
-    /// Nominal rotor speed and harmonic frequency, rad/s. (default: 1.6)
-    pub omega_n: f64,
-}
-
-impl Default for SceneLoad {
-    fn default() -> Self {
-        SceneLoad { p0: -3.5e4, p1: 1.5e5, p: 0.1, t1: 10.0, t2: 20.0, omega_n: 1.6 }
-    }
 }
 
 /// A configured simulation. Every field is documented with its default.

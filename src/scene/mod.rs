@@ -8,7 +8,7 @@ pub use outputs::{FrameOutput, Outputs};
 
 use crate::assembly::{End, Model, Partner, Row};
 use crate::beam::BladeTable;
-use crate::dynamics::{PointLoad, ScenePulse, Settings, State, StepInputs, System};
+use crate::dynamics::{PointLoad, Settings, State, StepInputs, System};
 use crate::error::SolverError;
 use crate::frame::{Frame, rodrigues, spurrier};
 use crate::newmark::Newmark;
@@ -108,7 +108,7 @@ impl Scene {
         let s3 = cfg.load_radius - kb as f64 * ls;
         let load_point = PointLoad { body: kb, observer: model.bodies[kb].point_observer(s3), s3 };
         let l = &cfg.load;
-        let pulse = cfg.scene_load.then_some(ScenePulse { p0: l.p0, p1: l.p1, p: l.p, t1: l.t1, t2: l.t2, omega_n: l.omega_n });
+        let pulse = cfg.scene_load.then_some(*l);
         let mass: f64 = model.bodies.iter().map(|b| b.mass_total).sum();
         let settings = Settings {
             newmark: Newmark::new(cfg.alpha),

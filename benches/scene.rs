@@ -1,5 +1,6 @@
 //! Wall time of the Section 5 scene (30 s in 1500 steps of 0.02 s), one thread, median of repeats,
-//! for the full FE model and the paper's reduced models, in one run with the same policies.
+//! for the full FE model and the paper's reduced models, in one run with the same policies, with the
+//! outputs computed after every step as the FMU does.
 //! `cargo bench --bench scene`.
 
 use flexblade::scene::{Inputs, Reduction, Scene, SceneConfig};
@@ -11,6 +12,7 @@ fn run(cfg: &SceneConfig) -> Result<f64, String> {
     let t = Instant::now();
     for _ in 0..steps {
         s.advance(cfg.dt, &Inputs::default()).map_err(|e| e.to_string())?;
+        std::hint::black_box(s.outputs());
     }
     Ok(t.elapsed().as_secs_f64())
 }

@@ -324,30 +324,49 @@ impl Substructure {
         Vector3::new(dot(&self.m0[0], y), dot(&self.m0[1], y), self.first_moment + dot(&self.m0[2], y))
     }
 
+    /// The second moments Q_pq = yᵀ S_pq y = ∫ μ u_p u_q (symmetric; six quadratic forms).
+    fn second_moments(&self, y: &[f64]) -> Matrix3<f64> {
+        let mut q = Matrix3::zeros();
+        for p in 0..3 {
+            q[(p, p)] = self.s_diag[p].quad(y, y);
+        }
+        for (p, r) in [(0, 1), (0, 2), (1, 2)] {
+            let v = 0.5 * self.s_sym[pair(p, r)].quad(y, y);
+            q[(p, r)] = v;
+            q[(r, p)] = v;
+        }
+        q
+    }
+
+    /// c_pq = yᵀ (S_pq − S_qp) ẏ = ∫ μ (u_p u̇_q − u_q u̇_p) for (p, q) = (1,2), (1,3), (2,3).
+    fn cross_moments(&self, y: &[f64], yd: &[f64]) -> [f64; 3] {
+        std::array::from_fn(|k| self.s_skew[k].quad(y, yd))
+    }
+
     /// Kinetic energy ½ ∫ μ |v|² with v = v_c + ω̃(s+u) + u̇ (Eq. 5), plus the torsional part
     /// ½ ∫ ρ(I1'+I2') (ω3 + φ̇3)², from the invariants alone.
     pub fn kinetic_energy(&self, vc: &Vector3<f64>, w: &Vector3<f64>, y: &[f64], yd: &[f64]) -> f64 {
         let mx = self.first_moment_vec(y);
         let mud = Vector3::new(dot(&self.m0[0], yd), dot(&self.m0[1], yd), dot(&self.m0[2], yd));
         let ww = skew(w) * skew(w);
+        let q = self.second_moments(y);
         // ∫ μ |ω × x|² = −∫ μ xᵀ ω̃ω̃ x
         let mut xwwx = ww[(2, 2)] * self.second_moment;
         for p in 0..3 {
             xwwx += 2.0 * ww[(2, p)] * dot(&self.sv[p], y);
-            for q in 0..3 {
-                xwwx += ww[(p, q)] * self.s_quad(p, q, y, y);
+            for r in 0..3 {
+                xwwx += ww[(p, r)] * q[(p, r)];
             }
         }
-        // ∫ μ (ω × x)·u̇ = ∫ μ u̇ᵀ ω̃ (s + u)
+        // ∫ μ (ω × x)·u̇ = ∫ μ u̇ᵀ ω̃ (s + u); the u-part is Σ_{p<q} ω̃_pq ẏᵀ(S_pq − S_qp) y = −Σ ω̃_pq c_pq.
         let wt = skew(w);
+        let c = self.cross_moments(y, yd);
         let mut wxu = 0.0;
         for p in 0..3 {
             wxu += wt[(p, 2)] * dot(&self.sv[p], yd);
-            for q in 0..3 {
-                if wt[(p, q)] != 0.0 {
-                    wxu += wt[(p, q)] * self.s_quad(p, q, yd, y);
-                }
-            }
+        }
+        for (p, r) in [(0, 1), (0, 2), (1, 2)] {
+            wxu -= wt[(p, r)] * c[pair(p, r)];
         }
         let tors = w[2] * w[2] * self.tors_total + 2.0 * w[2] * dot(&self.tors, yd);
         let v2 = tors + self.mass_total * vc.norm_squared() + 2.0 * vc.dot(&w.cross(&mx)) + 2.0 * vc.dot(&mud) - xwwx + 2.0 * wxu + self.mass.quad(yd, yd);
@@ -362,24 +381,17 @@ impl Substructure {
         let p_lin = self.mass_total * vc + w.cross(&mx) + mud;
         // J = ∫ μ (|x|² I − x xᵀ), with ∫ μ x xᵀ from the invariants.
         let svy = Vector3::new(dot(&self.sv[0], y), dot(&self.sv[1], y), dot(&self.sv[2], y));
-        let mut xx = Matrix3::zeros();
-        for p in 0..3 {
-            for q in 0..3 {
-                xx[(p, q)] = self.s_quad(p, q, y, y);
-            }
-        }
+        let mut xx = self.second_moments(y);
         for p in 0..3 {
             xx[(2, p)] += svy[p];
             xx[(p, 2)] += svy[p];
         }
         xx[(2, 2)] += self.second_moment;
         let j = Matrix3::identity() * xx.trace() - xx;
-        // ∫ μ x × u̇ = e3 × ∫ μ s3 u̇ + ∫ μ u × u̇
+        // ∫ μ x × u̇ = e3 × ∫ μ s3 u̇ + ∫ μ u × u̇, (u × u̇)_1 = c_23, (u × u̇)_2 = −c_13, (u × u̇)_3 = c_12.
         let svyd = Vector3::new(dot(&self.sv[0], yd), dot(&self.sv[1], yd), dot(&self.sv[2], yd));
-        let mut uxud = Vector3::zeros();
-        for (k, p, q) in [(0, 1, 2), (1, 2, 0), (2, 0, 1)] {
-            uxud[k] = self.s_quad(p, q, y, yd) - self.s_quad(q, p, y, yd);
-        }
+        let c = self.cross_moments(y, yd);
+        let uxud = Vector3::new(c[pair(1, 2)], -c[pair(0, 2)], c[pair(0, 1)]);
         let h = mx.cross(vc) + j * w + Vector3::z().cross(&svyd) + uxud + Vector3::new(0.0, 0.0, self.tors_total * w[2] + dot(&self.tors, yd));
         (p_lin, h)
     }
@@ -393,4 +405,55 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// Spin matrix ṽ of Eq. 4, ṽ x = v × x.
 pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::beam::element::{self, GAUSS5};
+
+    /// ½ ∫ μ |v|² and ∫ μ x × v by Gauss quadrature over the elements, straight from Eq. 5.
+    fn by_quadrature(b: &Substructure, t: &BladeTable, vc: &Vector3<f64>, w: &Vector3<f64>, y: &[f64], yd: &[f64]) -> (f64, Vector3<f64>) {
+        let le = b.mesh.le;
+        let (mut e, mut h) = (0.0, Vector3::zeros());
+        for el in 0..b.mesh.elements {
+            let mu = t.section_at(b.root_radius + (el as f64 + 0.5) * le).mu;
+            for &(xi, wt) in &GAUSS5 {
+                let n = element::shape_matrix(xi, le);
+                let (mut u, mut ud) = (Vector3::zeros(), Vector3::zeros());
+                for r in 0..3 {
+                    for c in 0..12 {
+                        u[r] += n[(r, c)] * y[6 * el + c];
+                        ud[r] += n[(r, c)] * yd[6 * el + c];
+                    }
+                }
+                let x = Vector3::new(0.0, 0.0, (el as f64 + xi) * le) + u;
+                let v = vc + w.cross(&x) + ud;
+                e += 0.5 * mu * v.norm_squared() * wt * le;
+                h += x.cross(&v) * (mu * wt * le);
+            }
+        }
+        (e, h)
+    }
+
+    #[test]
+    fn energy_and_momentum_from_the_invariants_match_quadrature() {
+        // The quadrature has no torsional inertia, so its part (ω3, φ̇3 and M's φ3 block) is taken off.
+        let t = BladeTable::paper();
+        let b = Substructure::fe(&t, 22.4, 10, 2.24, 0.0, 0.0, 0.0);
+        let n = b.n;
+        let y: Vec<f64> = (0..n).map(|i| 0.01 * ((i * 7 % 11) as f64 - 5.0)).collect();
+        let yd: Vec<f64> = (0..n).map(|i| 0.1 * ((i * 5 % 13) as f64 - 6.0)).collect();
+        let (vc, w) = (Vector3::new(1.0, -2.0, 0.5), Vector3::new(1.6, 0.2, -0.1));
+        let tors = 0.5 * (w[2] * w[2] * b.tors_total + 2.0 * w[2] * dot(&b.tors, &yd));
+        let mut tm = b.mass.clone();
+        tm.set_lincomb(&[(1.0, &b.mass), (-1.0, &b.s_diag[0]), (-1.0, &b.s_diag[1]), (-1.0, &b.s_diag[2])]);
+        let tors = tors + 0.5 * tm.quad(&yd, &yd);
+        let (e_q, h_q) = by_quadrature(&b, &t, &vc, &w, &y, &yd);
+        let e = b.kinetic_energy(&vc, &w, &y, &yd) - tors;
+        assert!((e - e_q).abs() < 1e-10 * e_q, "{e} against {e_q}");
+        let (_, h) = b.momenta(&vc, &w, &y, &yd);
+        let h = h - Vector3::new(0.0, 0.0, b.tors_total * w[2] + dot(&b.tors, &yd));
+        assert!((h - h_q).norm() < 1e-10 * h_q.norm(), "{h:?} against {h_q:?}");
+    }
 }

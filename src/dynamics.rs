@@ -373,17 +373,6 @@ impl System {
         Ok(x)
     }
 
-    /// Kinetic plus strain energy of a state (diagnostics).
-    pub fn energy(&self, s: &State) -> f64 {
-        let mut e = 0.0;
-        for (k, b) in self.model.bodies.iter().enumerate() {
-            let f = &s.frames[k];
-            let (y, yd) = (self.model.body_slice(k, &s.z), self.model.body_slice(k, &s.zd));
-            e += b.kinetic_energy(&(f.r.transpose() * f.vc), &f.omega, y, yd) + 0.5 * b.ke.quad(y, y);
-        }
-        e
-    }
-
     /// Frame gap of body k: max(|u_A|, |u_B⊥|, |φ̄3| L_k), m.
     fn gap(&self, k: usize, z: &[f64]) -> f64 {
         let b = &self.model.bodies[k];
@@ -513,9 +502,6 @@ impl System {
                 prev_dz = last_dz;
                 have_increment = true;
                 iterations += 1;
-                if std::env::var_os("FLEXBLADE_TRACE").is_some() {
-                    eprintln!("t={t_end:.6} it={iterations} updates={updates} increment={last_dz:.3e} constraint={phi:.3e} energy={:.9e}", self.energy(&s));
-                }
             };
             s.residual = residual;
             // Frame updates (Section 4): every step by default, else when a gap exceeds the tolerance.

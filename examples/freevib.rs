@@ -6,11 +6,7 @@ fn main() {
     let (alpha, dt, t_end, upd) = (a[0], a[1], a[2], a[3] != 0.0);
     let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, update_frames: upd, ..SceneConfig::full_fe() };
     let mut s = Scene::new(&cfg).unwrap();
-    let (_f, modes) = s.fixed_base_modes(0.0).unwrap();
-    let n = s.n_dof();
-    let scale = 0.1 / modes[(n - 6, 0)];
-    let z: Vec<f64> = (0..n).map(|i| modes[(i, 0)] * scale).collect();
-    s.set_initial_coordinates(&z, &vec![0.0; n]).unwrap();
+    s.start_in_fixed_base_mode(0, 0.1).unwrap();
     let e0 = { let o = s.outputs(); o.kinetic_energy + o.strain_energy };
     let steps = (t_end / dt).round() as usize;
     for i in 0..steps {

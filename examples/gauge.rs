@@ -67,11 +67,7 @@ fn main() {
     let (dt, t0) = (a[0], a[1]);
     let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha: 0.0, dt, newton_tol: 1e-12, update_frames: true, ..SceneConfig::default() };
     let mut s = Scene::new(&cfg).unwrap();
-    let (_f, modes) = s.fixed_base_modes(0.0).unwrap();
-    let n = s.n_dof();
-    let scale = 0.1 / modes[(n - 6, 0)];
-    let z: Vec<f64> = (0..n).map(|i| modes[(i, 0)] * scale).collect();
-    s.set_initial_coordinates(&z, &vec![0.0; n]).unwrap();
+    s.start_in_fixed_base_mode(0, 0.1).unwrap();
     for _ in 0..(t0 / dt).round() as usize {
         s.advance(dt, &Inputs::default()).unwrap();
     }

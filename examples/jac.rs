@@ -9,11 +9,8 @@ fn main() {
     let (alpha, dt, t0) = (a[0], a[1], a[2]);
     let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: std::env::var("JAC_TOL").ok().and_then(|v| v.parse().ok()).unwrap_or(1e-12), update_frames: true, ..SceneConfig::default() };
     let mut s = Scene::new(&cfg).unwrap();
-    let (_f, modes) = s.fixed_base_modes(0.0).unwrap();
+    s.start_in_fixed_base_mode(0, 0.1).unwrap();
     let n = s.n_dof();
-    let scale = 0.1 / modes[(n - 6, 0)];
-    let z: Vec<f64> = (0..n).map(|i| modes[(i, 0)] * scale).collect();
-    s.set_initial_coordinates(&z, &vec![0.0; n]).unwrap();
     for _ in 0..(t0 / dt).round() as usize {
         s.advance(dt, &Inputs::default()).unwrap();
     }

@@ -12,13 +12,8 @@ fn config(alpha: f64, dt: f64) -> SceneConfig {
 /// A scene started in the first fixed-base mode with 0.1 m along x̄1 at the tip; returns it and ω1.
 fn first_mode_scene(alpha: f64, dt: f64) -> (Scene, f64) {
     let mut scene = Scene::new(&config(alpha, dt)).unwrap();
-    let (freqs, modes) = scene.fixed_base_modes(0.0).unwrap();
-    let n = scene.n_dof();
-    let tip = n - 6; // node B of the outer substructure, u1
-    let scale = 0.1 / modes[(tip, 0)];
-    let z: Vec<f64> = (0..n).map(|i| modes[(i, 0)] * scale).collect();
-    scene.set_initial_coordinates(&z, &vec![0.0; n]).unwrap();
-    (scene, freqs[0])
+    let w = scene.start_in_fixed_base_mode(0, 0.1).unwrap();
+    (scene, w)
 }
 
 fn energy(s: &Scene) -> f64 {

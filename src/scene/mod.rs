@@ -206,6 +206,27 @@ impl Scene {
         self.sys.initialize(&mut self.state, &si)
     }
 
+    /// Starts the scene at rest in fixed-base mode `mode` (0 = the lowest) of the non-rotating
+    /// constrained model, scaled so that the tip moves `tip_x1` along the outer frame's x1; returns the
+    /// mode's circular frequency. Use a clamped root.
+    pub fn start_in_fixed_base_mode(&mut self, mode: usize, tip_x1: f64) -> Result<f64, SolverError> {
+        let (freqs, modes) = self.fixed_base_modes(0.0)?;
+        if mode >= freqs.len() {
+            return Err(SolverError::param("mode", format!("{mode} is beyond the {} modes", freqs.len())));
+        }
+        let m = &self.sys.model;
+        let last = m.bodies.len() - 1;
+        let n = m.n_dof();
+        let column: Vec<f64> = (0..n).map(|i| modes[(i, mode)]).collect();
+        let tip = m.bodies[last].node_b.value(0, m.body_slice(last, &column));
+        if tip.abs() < 1e-12 {
+            return Err(SolverError::param("mode", format!("mode {mode} does not move the tip along x1")));
+        }
+        let z: Vec<f64> = column.iter().map(|v| v * tip_x1 / tip).collect();
+        self.set_initial_coordinates(&z, &vec![0.0; n])?;
+        Ok(freqs[mode])
+    }
+
     /// Replaces the body coordinates (for prescribing initial conditions in tests and examples);
     /// accelerations and multipliers are made consistent again.
     pub fn set_initial_coordinates(&mut self, z: &[f64], zd: &[f64]) -> Result<(), SolverError> {

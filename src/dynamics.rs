@@ -424,8 +424,8 @@ impl System {
                 ydd2[6 * j + 3 + c] = m2.phidd[c];
             }
         }
-        // Back to the body's coordinates; for a reduced body the M-orthogonal projection (exact for a
-        // complete basis).
+        // Back to the body's coordinates; for a reduced body the M-orthogonal projection that keeps the
+        // joined nodes exact (exact for a complete basis).
         b.from_fe(&y2, &mut s.z[off..off + b.n]);
         b.from_fe(&yd2, &mut s.zd[off..off + b.n]);
         b.from_fe(&ydd2, &mut s.zdd[off..off + b.n]);

@@ -252,7 +252,8 @@ impl Substructure {
         }
     }
 
-    /// Coordinates from FE nodal values: w = m⁻¹ Aᵀ M y (exact for y in the span of A).
+    /// Coordinates from FE nodal values, w = P y: M-orthogonal onto span(A) and exact at the joined
+    /// nodes (`cms::interface_preserving_projector`); exact for y in the span of A.
     pub fn from_fe(&self, y: &[f64], out: &mut [f64]) {
         match &self.basis {
             Some(b) => {

@@ -2,6 +2,7 @@
 //! basis, the Ritz property, and the fixed-base frequencies of the paper's two 33-DOF models.
 
 use faer::Mat;
+use faer::linalg::solvers::Solve;
 use flexblade::cms::{self, Interface, ModeSelection, ReductionSpec};
 use flexblade::scene::{Inputs, Reduction, RootJoint, Scene, SceneConfig};
 use flexblade::substructure::Substructure;
@@ -153,10 +154,8 @@ fn invalid_mode_requests_are_rejected() {
 /// Deviation of a reduced model from the full one over 12 ≤ t ≤ 30 s: max |reduced − full| / max |full|
 /// for tip x̄1 and root F1 (a pointwise ratio is 0/0 near t = 10 s, where the x̄1 load starts).
 fn deviation(reduction: Reduction) -> (f64, f64) {
-    // frame_update_tol = 1 mm for all three models: with a frame update at every step the truncated
-    // models become unstable after about 22 s at α = 0.08, Δt = 0.02 s (an open point of issue 4);
-    // with updates when the gap exceeds 1 mm the full model itself is unchanged to 0.1 %.
-    let base = SceneConfig { frame_update_tol: 1e-3, ..SceneConfig::full_fe() };
+    // Frames updated every step, as in Section 5.
+    let base = SceneConfig::full_fe();
     let mut a = Scene::new(&base).unwrap();
     let mut b = Scene::new(&SceneConfig { reduction, ..base.clone() }).unwrap();
     assert_eq!(b.n_dof(), 33);
@@ -184,4 +183,40 @@ fn the_papers_two_reduced_models_on_the_section5_scene() {
     eprintln!("deviation from the full model over 12-30 s: fixed-fixed tip {ff_tip:.2e}, F1 {ff_f1:.2e}; fixed-free tip {fr_tip:.2e}, F1 {fr_f1:.2e}");
     assert!(ff_tip < 0.02 && ff_f1 < 0.02, "fixed-fixed deviates by {ff_tip} (tip), {ff_f1} (F1)");
     assert!(fr_tip >= 3.0 * ff_tip && fr_f1 >= 3.0 * ff_f1, "fixed-free {fr_tip}, {fr_f1} against fixed-fixed {ff_tip}, {ff_f1}");
+}
+
+#[test]
+fn projection_back_is_exact_in_the_span_and_at_the_joined_nodes() {
+    // w = P y: exact for y = A w; for any y it reproduces y at the joined nodes (so that a frame
+    // update does not open the constraints) and is M-orthogonal among the w that do.
+    let fe = inner_fe();
+    let m = fe.mass.to_dense();
+    for iface in [Interface::FixedFixed, Interface::FixedFree] {
+        let b = cms::basis(&fe, &spec(iface, ModeSelection::Count(9)), false).unwrap();
+        let (nf, nr) = (b.a.nrows(), b.a.ncols());
+        let joined = cms::joined_dofs(nf / 6, false);
+        let w0: Vec<f64> = (0..nr).map(|j| ((j * 7 + 3) % 11) as f64 * 1e-3 - 5e-3).collect();
+        let y = Mat::from_fn(nf, 1, |i, _| (0..nr).map(|j| b.a[(i, j)] * w0[j]).sum::<f64>());
+        let w = &b.projector * &y;
+        for j in 0..nr {
+            assert!((w[(j, 0)] - w0[j]).abs() < 1e-12, "{iface:?}: in-span y not recovered: w[{j}] = {} against {}", w[(j, 0)], w0[j]);
+        }
+        // A field outside the span: a smooth, non-polynomial one.
+        let y = Mat::from_fn(nf, 1, |i, _| ((i as f64) * 0.37).sin() * 1e-2);
+        let w = &b.projector * &y;
+        let r = &y - &b.a * &w;
+        for &i in &joined {
+            assert!(r[(i, 0)].abs() < 1e-12, "{iface:?}: joined DOF {i} moved by {}", r[(i, 0)]);
+        }
+        // Optimality: r is M-orthogonal to every A δw that leaves the joined DOF unchanged. Such δw
+        // are the modal coordinates for fixed-fixed; for fixed-free, A δw with (A δw)_E = 0.
+        let mr = &m * &r;
+        let g = b.a.transpose() * &mr; // Aᵀ M r, must lie in the row space of A_E
+        let ae = Mat::from_fn(joined.len(), nr, |i, j| b.a[(joined[i], j)]);
+        // Least-squares fit g ≈ A_Eᵀ μ; the remainder must vanish.
+        let mu = (&ae * ae.transpose()).partial_piv_lu().solve(&(&ae * &g));
+        let rem = &g - ae.transpose() * &mu;
+        let scale = g.norm_l2().max(1e-30);
+        assert!(rem.norm_l2() / scale < 1e-9, "{iface:?}: not M-orthogonal: {}", rem.norm_l2() / scale);
+    }
 }

@@ -1,7 +1,5 @@
-"""The paper's two 33-DOF reduced models against the full FE model, through the FMU (issue 4).
-
-All three runs use frame_update_tol = 1 mm: with a frame update at every step the truncated models go
-unstable after about 22 s at alpha = 0.08, dt = 0.02 s (an open point of issue 4)."""
+"""The paper's two 33-DOF reduced models against the full FE model, through the FMU (issue 4), with
+the frames updated every step as in Section 5."""
 
 import numpy as np
 import pytest
@@ -13,7 +11,7 @@ NAMES = ["tip.x1", "root.F1", "n_dof"]
 @pytest.fixture(scope="module")
 def runs(fmu_path):
     return {r: simulate_fmu(fmu_path, output_interval=0.02, output=NAMES,
-                            start_values={"reduction": r, "frame_update_tol": 1e-3}) for r in (0, 1, 2)}
+                            start_values={"reduction": r}) for r in (0, 1, 2)}
 
 
 def deviation(full, red, name):

@@ -47,7 +47,8 @@ pub struct ReductionSpec {
 pub struct Basis {
     /// A, FE DOF × reduced DOF, in the FE ordering.
     pub a: Mat<f64>,
-    /// The M-orthogonal projection back, w = m⁻¹ Aᵀ M y.
+    /// The projection back from FE values, w = P y: M-orthogonal onto span(A), exact at the joined
+    /// nodes (`interface_preserving_projector`).
     pub projector: Mat<f64>,
     /// Boundary FE DOF (the first reduced coordinates, in this order).
     pub boundary: Vec<usize>,
@@ -147,9 +148,38 @@ pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result
             a[(ie, nb + c)] = phi[(r, j)];
         }
     }
-    let mr = a.transpose() * &m * &a;
-    let projector = mr.partial_piv_lu().solve(&(a.transpose() * &m));
+    let projector = interface_preserving_projector(&a, &m, &joined_dofs(nodes, outermost))?;
     Ok(Basis { a, projector, boundary, kept: chosen.iter().map(|&j| freqs[j]).collect(), interior: ne })
+}
+
+/// FE DOF of the nodes a substructure is joined at: the inboard node, and the outboard node unless
+/// the substructure is the outermost.
+pub fn joined_dofs(nodes: usize, outermost: bool) -> Vec<usize> {
+    boundary_dofs(Interface::FixedFixed, nodes, outermost)
+}
+
+/// The projection back from FE values, w = P y: the M-orthogonal projection onto span(A) among the
+/// w that reproduce y exactly at the `exact` DOF, i.e. min (y − A w)ᵀ M (y − A w) subject to
+/// (A w)_E = y_E. Exact for y in span(A). Keeping the joined nodes exact matters: a frame update
+/// re-expresses the state every step, and a projection that moved the joined nodes would open the
+/// constraints each time and let the multipliers ring.
+pub fn interface_preserving_projector(a: &Mat<f64>, m: &Mat<f64>, exact: &[usize]) -> Result<Mat<f64>, String> {
+    let (nf, nr, ne) = (a.nrows(), a.ncols(), exact.len());
+    let mr = a.transpose() * m * a;
+    // KKT system [m  A_Eᵀ; A_E  0] [w; μ] = [Aᵀ M; S_E] y, solved for every unit y at once.
+    let kkt = Mat::from_fn(nr + ne, nr + ne, |i, j| match (i < nr, j < nr) {
+        (true, true) => mr[(i, j)],
+        (true, false) => a[(exact[j - nr], i)],
+        (false, true) => a[(exact[i - nr], j)],
+        (false, false) => 0.0,
+    });
+    let atm = a.transpose() * m;
+    let rhs = Mat::from_fn(nr + ne, nf, |i, j| if i < nr { atm[(i, j)] } else if exact[i - nr] == j { 1.0 } else { 0.0 });
+    let sol = kkt.full_piv_lu().solve(&rhs);
+    if sol.col_iter().any(|c| c.iter().any(|v| !v.is_finite())) {
+        return Err("the reduction basis cannot reproduce the joined nodes' motion".into());
+    }
+    Ok(Mat::from_fn(nr, nf, |i, j| sol[(i, j)]))
 }
 
 fn project(x: &ProfileMatrix, a: &Mat<f64>) -> ProfileMatrix {

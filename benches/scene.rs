@@ -28,12 +28,13 @@ fn main() {
     println!("Section 5 scene, 30 s, dt = 0.02 s, alpha = 0.08 (median of 5, one thread)");
     println!("{:<58} {:>5} {:>9} {:>10} {:>9}", "model", "DOF", "wall s", "us/step", "x real");
     let cases: Vec<(String, SceneConfig)> = vec![
-        ("full FE, frames updated every step (default)".into(), full.clone()),
+        ("full FE".into(), full.clone()),
+        ("fixed-fixed 3+12 modes (default)".into(), SceneConfig::default()),
+        ("fixed-free 9+12 modes".into(), SceneConfig { reduction: Reduction::FixedFree, ..full.clone() }),
+        ("full FE 2 x 40 elements".into(), SceneConfig { elements: 40, ..full.clone() }),
+        ("fixed-fixed 2 x 40 elements".into(), SceneConfig { elements: 40, ..SceneConfig::default() }),
         ("full FE, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..full.clone() }),
-        ("fixed-fixed 3+12 modes, frame_update_tol = 1 mm".into(), SceneConfig { reduction: Reduction::FixedFixed, frame_update_tol: 1e-3, ..full.clone() }),
-        ("fixed-free 9+12 modes, frame_update_tol = 1 mm".into(), SceneConfig { reduction: Reduction::FixedFree, frame_update_tol: 1e-3, ..full.clone() }),
-        ("full FE 2 x 40 elements, frame_update_tol = 1 mm".into(), SceneConfig { elements: 40, frame_update_tol: 1e-3, ..full.clone() }),
-        ("fixed-fixed 2 x 40 elements, frame_update_tol = 1 mm".into(), SceneConfig { elements: 40, reduction: Reduction::FixedFixed, frame_update_tol: 1e-3, ..full.clone() }),
+        ("fixed-fixed, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..SceneConfig::default() }),
     ];
     for (name, cfg) in cases {
         let dof = Scene::new(&cfg).map(|s| s.n_dof()).unwrap_or(0);

@@ -65,7 +65,7 @@ fn reexpress(s: &Scene, st: &State, k: usize, new: Frame) -> State {
 fn main() {
     let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().unwrap()).collect();
     let (dt, t0) = (a[0], a[1]);
-    let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha: 0.0, dt, newton_tol: 1e-12, update_frames: true, ..SceneConfig::default() };
+    let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha: 0.0, dt, newton_tol: 1e-12, update_frames: true, ..SceneConfig::full_fe() };
     let mut s = Scene::new(&cfg).unwrap();
     s.start_in_fixed_base_mode(0, 0.1).unwrap();
     for _ in 0..(t0 / dt).round() as usize {

@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 fn main() {
     let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().unwrap()).collect();
     let (alpha, dt, t0) = (a[0], a[1], a[2]);
-    let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: std::env::var("JAC_TOL").ok().and_then(|v| v.parse().ok()).unwrap_or(1e-12), update_frames: true, ..SceneConfig::default() };
+    let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: std::env::var("JAC_TOL").ok().and_then(|v| v.parse().ok()).unwrap_or(1e-12), update_frames: true, ..SceneConfig::full_fe() };
     let mut s = Scene::new(&cfg).unwrap();
     s.start_in_fixed_base_mode(0, 0.1).unwrap();
     let n = s.n_dof();

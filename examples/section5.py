@@ -93,13 +93,12 @@ def main():
 
 def compare_models(fmu, out, stop):
     """The paper's Figs. 8 and 9: tip x1 and the root multiplier for the full FE model and the two 33-DOF
-    reduced models, and their ratio to the full model. All three use frame_update_tol = 1 mm: with a
-    frame update at every step the truncated models go unstable after about 22 s (an open point)."""
+    reduced models, and their ratio to the full model, with the frames updated every step (Section 5)."""
     models = [(0, "FE model", "-"), (1, "Fixed-fixed modes", "--"), (2, "Fixed-free modes", ":")]
     runs = {}
     for red, label, _ in models:
         runs[red] = simulate_fmu(fmu, stop_time=stop, output_interval=0.02,
-                                 start_values={"reduction": red, "frame_update_tol": 1e-3},
+                                 start_values={"reduction": red},
                                  output=["tip.x1", "root.F1", "n_dof"])
     t = runs[0]["time"]
     cols = [t] + [runs[r][c] for r, _, _ in models for c in ("tip.x1", "root.F1")]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{c8b2048a-f4de-6475-5350-8527bd1b5312}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{891c2b61-2602-0bb7-fd8f-d627c600be2b}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -54,7 +54,7 @@
       <Integer start="10" min="1"/>
     </ScalarVariable>
     <ScalarVariable name="reduction" valueReference="4" description="Model of the substructures (Section 3): 0 full FE model, 1 Craig-Bampton (constraint modes + fixed-fixed interface modes; the outermost substructure, with a free end, has only its inboard boundary), 2 constraint modes + fixed-free interface modes" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0" min="0" max="2"/>
+      <Integer start="1" min="0" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="modes" valueReference="5" description="Fixed-interface normal modes kept per reduced substructure, inner to outer: N integers, one integer for all, or &apos;all&apos;. Empty: the paper&apos;s choice (&apos;3,12&apos; for reduction 1, &apos;9,12&apos; for reduction 2 with 2 substructures, otherwise 12 each). Unused with reduction 0" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
@@ -125,7 +125,7 @@
     <ScalarVariable name="azimuth0" valueReference="27" description="Initial rotor azimuth about x1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_dof" valueReference="28" description="Number of generalized coordinates integrated, without the Lagrange multipliers (132 for the Section 5 full model)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="n_dof" valueReference="28" description="Number of generalized coordinates integrated, without the Lagrange multipliers (33 for the default fixed-fixed model of Section 5, 132 for its full FE model)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="F_ext.x1" valueReference="29" description="External point force at load_radius, fixed-frame x1 component, added to the scene load; held over the communication step" causality="input" variability="continuous">

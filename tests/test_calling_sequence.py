@@ -24,7 +24,7 @@ def test_every_legal_call_goes_through(instance):
     f.enterInitializationMode()
     inst.set({"elements": 10, "F_ext.x1": 0.0})
     assert inst.get("alpha") == 0.1 and inst.get("F_ext.x1") == 0.0
-    assert inst.get("n_dof") == 132
+    assert inst.get("n_dof") == 33  # the default model: the paper's fixed-fixed 33-DOF one
     before = inst.get_reals(OUTPUTS)
     assert all(np.isfinite(before))
     f.exitInitializationMode()
@@ -33,7 +33,7 @@ def test_every_legal_call_goes_through(instance):
     f.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
     assert f.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(0.1, abs=1e-12)
     assert f.getBooleanStatus(fmi2Terminated) is False
-    assert inst.get("n_dof") == 132 and inst.get("blade_file") == "" and inst.get("update_frames") is True
+    assert inst.get("n_dof") == 33 and inst.get("blade_file") == "" and inst.get("update_frames") is True
     assert isinstance(inst.get("newton_iterations"), int) and inst.get("newton_iterations") >= 1
     f.terminate()
     assert inst.get_reals(OUTPUTS) is not None and inst.get("alpha") == 0.1

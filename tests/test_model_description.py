@@ -72,7 +72,7 @@ for _f in ("frame1", "frame2"):
             REQUIRED[f"{_f}.{_q}{_c}"] = ("output", "Real", _u)
 
 # Section 5 defaults (the paper and issue 3).
-DEFAULTS = {"root_joint": 1, "substructures": 2, "elements": 10, "reduction": 0, "alpha": 0.08, "dt": 0.02,
+DEFAULTS = {"root_joint": 1, "substructures": 2, "elements": 10, "reduction": 1, "alpha": 0.08, "dt": 0.02,
             "damping_ratio": 0.0, "damping_omega": 5.15, "P0": -3.5e4, "P1": 1.5e5, "p": 0.1, "t1": 10.0,
             "t2": 20.0, "Omega_n": 1.6, "load_radius": 29.12, "scene_load": True, "update_frames": True,
             "geometric_stiffness": True, "frame_update_tol": 0.0, "rotor_speed0": 0.0, "azimuth0": 0.0,

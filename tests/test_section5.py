@@ -12,7 +12,7 @@ def documented_default_n_dof():
     """The n_dof of the default scene as the README's variable table states it."""
     readme = (ROOT / "README.md").read_text()
     row = next(line for line in readme.splitlines() if line.startswith("| `n_dof` |"))
-    return int(re.search(r"\((\d+) for the Section 5 full model\)", row).group(1))
+    return int(re.search(r"\((\d+) for the default fixed-fixed model", row).group(1))
 
 
 def test_default_simulation_runs_section5(fmu_path, instance):
@@ -25,7 +25,9 @@ def test_default_simulation_runs_section5(fmu_path, instance):
     assert 1.4 < r["rotor.speed"][at(r, 10.0)] < 1.8
     inst = instance()
     inst.initialize({})
-    assert inst.get("n_dof") == documented_default_n_dof() == 132
+    # the default model is the paper's Craig-Bampton fixed-fixed model: 12 + 3 and 6 + 12 coordinates
+    assert inst.get("n_dof") == documented_default_n_dof() == 33
+    assert inst.get("reduction") == 1
 
 
 def test_rotor_speed_at_10_s(section5_full):

@@ -349,7 +349,7 @@ pub static VARIABLES: &[Variable] = &[
     var("rotor_speed0", 26, RADS, Range::ANY, "Initial rotor speed about x1", real!(cfg.rotor_speed0)),
     var("azimuth0", 27, RAD, Range::ANY, "Initial rotor azimuth about x1", real!(cfg.azimuth0)),
     // ---- calculated parameter ----
-    var("n_dof", 28, NONE, Range::ANY, "Number of generalized coordinates integrated, without the Lagrange multipliers (132 for the Section 5 full model)", Binding::Calculated(|s| s.n_dof() as i64)),
+    var("n_dof", 28, NONE, Range::ANY, "Number of generalized coordinates integrated, without the Lagrange multipliers (33 for the default fixed-fixed model of Section 5, 132 for its full FE model)", Binding::Calculated(|s| s.n_dof() as i64)),
     // ---- inputs ----
     var("F_ext.x1", 29, N, Range::ANY, "External point force at load_radius, fixed-frame x1 component, added to the scene load; held over the communication step", input!(f_ext[0])),
     var("F_ext.x2", 30, N, Range::ANY, "External point force at load_radius, fixed-frame x2 component", input!(f_ext[1])),

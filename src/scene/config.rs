@@ -99,8 +99,8 @@ pub struct SceneConfig {
     pub geometric_stiffness: bool,
     /// Initial rotor speed about x̄1, rad/s. (default: 0)
     pub rotor_speed0: f64,
-    /// Model of every substructure. (default: full FE; the paper's fixed-fixed 33-DOF model becomes
-    /// the default once it is stable with frames updated every step, see issue 4)
+    /// Model of every substructure. (default: Craig-Bampton fixed-fixed, the paper's 33-DOF model,
+    /// the cheapest that follows the full FE model of Section 5 within 0.1 %; `full_fe()` for 132 DOF)
     pub reduction: Reduction,
     /// Overrides `reduction` per substructure, inner to outer, e.g. "ff,full,fr". (default: empty)
     pub reduction_per_substructure: String,
@@ -140,7 +140,7 @@ impl Default for SceneConfig {
             geometric_stiffness: true,
             rotor_speed0: 0.0,
             azimuth0: 0.0,
-            reduction: Reduction::Full,
+            reduction: Reduction::FixedFixed,
             reduction_per_substructure: String::new(),
             modes: String::new(),
             mode_cutoff: 0.0,

@@ -13,7 +13,7 @@ fn main() {
         if let Err(e) = s.advance(dt, &Inputs::default()) { println!("FAILED {e}"); return; }
         if (i + 1) % (steps / 10).max(1) == 0 {
             let o = s.outputs();
-            println!("t={:.3} E/E0={:.6} tip1={:.6} F={:.3e} it={} up={}", o.time, (o.kinetic_energy + o.strain_energy) / e0, o.tip[0], o.root_force.iter().map(|x| x.abs()).fold(0.0, f64::max), o.newton_iterations, o.frame_updates);
+            println!("t={:.3} E/E0={:.6} tip1={:.9} F={:.3e} it={} up={}", o.time, (o.kinetic_energy + o.strain_energy) / e0, o.tip[0], o.root_force.iter().map(|x| x.abs()).fold(0.0, f64::max), o.newton_iterations, o.frame_updates);
         }
     }
 }

@@ -2,7 +2,8 @@
 //!
 //! `cargo run --release --example scene -- [key=value ...] > out.csv`
 //! Keys: t_end, dt, alpha, substructures, elements, root_joint, update_frames (0/1),
-//! geometric_stiffness (0/1), newton_tol, damping_ratio, every (output every n-th step).
+//! geometric_stiffness (0/1), newton_tol, damping_ratio, every (output every n-th step), frame_update_tol,
+//! reduction, modes, scene_load (0/1), rotor_speed0, paper_frame_rates (0/1).
 
 use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig};
 use std::io::Write;
@@ -28,6 +29,9 @@ fn main() {
             "frame_update_tol" => cfg.frame_update_tol = f(),
             "reduction" => cfg.reduction = flexblade::scene::Reduction::from_code(f() as i64).unwrap(),
             "modes" => cfg.modes = v.to_string(),
+            "scene_load" => cfg.scene_load = f() != 0.0,
+            "rotor_speed0" => cfg.rotor_speed0 = f(),
+            "paper_frame_rates" => cfg.paper_frame_rates = f() != 0.0,
             _ => panic!("unknown key '{k}'"),
         }
     }

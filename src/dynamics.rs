@@ -3,7 +3,7 @@
 
 use crate::assembly::{BodyMatrices, End, Model};
 use crate::error::SolverError;
-use crate::frame::{Frame, NodeMotion, spurrier};
+use crate::frame::{Frame, FrameRates, NodeMotion, spurrier};
 use crate::newmark::Newmark;
 use crate::substructure::{Observer, dot};
 use crate::linsolve::SparseKkt;
@@ -23,6 +23,9 @@ pub struct Settings {
     /// With updates every step, the frames are iterated until each gap is below this times its
     /// substructure length.
     pub frame_gap_tol: f64,
+    /// Take the updated frames' a_c and α from the nodal accelerations (Eqs. 43, 52-54) instead of
+    /// the step differences of their velocities (`FrameRates`).
+    pub paper_frame_rates: bool,
     pub geometric_stiffness: bool,
     /// Gravity, fixed frame, m/s².
     pub gravity: Vector3<f64>,
@@ -391,7 +394,7 @@ impl System {
     /// stiffness does not see. The exact map would turn the chord lengthening of a linear bending
     /// shape, |u_B⊥|²/2L, into axial strain at every update: with EA/L of order 1e9 N/m that is an
     /// energy injection and an axial ringing of the multipliers that grows as Δt shrinks.
-    fn update_frame(&self, k: usize, s: &mut State) {
+    fn update_frame(&self, k: usize, s: &mut State, dt: f64) {
         let b = &self.model.bodies[k];
         let old = s.frames[k];
         let off = self.model.offsets[k];
@@ -402,7 +405,8 @@ impl System {
             NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(&y, 0), xd: v3(&yd, 0), xdd: v3(&ydd, 0), phi: v3(&y, 3), phid: v3(&yd, 3), phidd: v3(&ydd, 3) }
         };
         let nodes = b.mesh.nodes();
-        let new = old.updated(&node(0, 0.0), &node(nodes - 1, b.length));
+        let rates = if self.settings.paper_frame_rates { FrameRates::NodeAccelerations } else { FrameRates::StepDifferences { dt } };
+        let new = old.updated(&node(0, 0.0), &node(nodes - 1, b.length), rates);
         let dtheta = spurrier(&(old.r.transpose() * new.r));
         let shift = node(0, 0.0).x;
         let (mut y2, mut yd2, mut ydd2) = (y.clone(), yd.clone(), ydd.clone());
@@ -519,7 +523,7 @@ impl System {
                     gaps[k] > self.settings.frame_update_tol
                 };
                 if need {
-                    self.update_frame(k, &mut s);
+                    self.update_frame(k, &mut s, dt);
                     any = true;
                     updates += 1;
                 }

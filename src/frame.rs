@@ -68,19 +68,51 @@ pub struct NodeMotion {
     pub phidd: Vector3<f64>,
 }
 
+/// Where an updated frame takes its origin acceleration a_c and angular acceleration α from. The
+/// frame's rates are a free choice (the body's motion is re-expressed exactly in any frame); they only
+/// need to follow the body smoothly.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FrameRates {
+    /// Eqs. 43 and 52-54, as in the paper: node A's acceleration and node B's relative acceleration.
+    /// These nodes are constrained, and the trapezoidal rule leaves an undamped alternating mode in
+    /// constrained accelerations; copied into the frame it feeds back through the inertia terms (one
+    /// step's spectral radius 1.008 at α = 0, Δt = 1.25 ms; long runs at α = 0.08 fail after ~50 s).
+    NodeAccelerations,
+    /// The change over the step of length dt of the updated origin velocity (Eq. 42) and angular
+    /// velocity (Eqs. 49-51): Newmark's mean (1 − γ) a_n + γ a_{n+1} of the nodal accelerations, in
+    /// which the alternating mode cancels (α = 0) or is damped to 2α of its amplitude. The default.
+    StepDifferences { dt: f64 },
+}
+
 impl Frame {
     /// A frame at rest with rotation R and origin xc.
     pub fn at_rest(xc: Vector3<f64>, r: Matrix3<f64>) -> Self {
         Frame { xc, vc: Vector3::zeros(), ac: Vector3::zeros(), r, omega: Vector3::zeros(), alpha: Vector3::zeros() }
     }
 
-    /// Taylor prediction over Δt (Eqs. 34-36).
+    /// Prediction over Δt (Eqs. 34-38): the rotation by the Taylor expansion of Eqs. 35-36; the origin
+    /// with its velocity and acceleration held constant in *moving* components while the frame turns
+    /// (ẇ = a − ω × w for w = Rᵀ v_c, held over the step; x_c by Simpson's rule).
+    ///
+    /// Eq. 34 holds a_c constant in fixed components instead. For a frame whose origin circles the
+    /// rotor axis (every substructure but the innermost) that leaves the centripetal acceleration
+    /// pointing where it pointed at the start of the step, a tangential error of ω Δt ω² r at the
+    /// joined node that the numerically damped Newmark step then dissipates: a freely spinning blade
+    /// of two substructures lost 5.6 % of its angular momentum in 30 s at α = 0.08, Δt = 0.02 s.
+    /// Without rotation both are the same parabola.
     pub fn predict(&mut self, dt: f64) {
-        self.xc += self.vc * dt + self.ac * (0.5 * dt * dt);
-        self.vc += self.ac * dt;
-        let dpsi = self.omega * dt + self.alpha * (0.5 * dt * dt);
-        self.omega += self.alpha * dt;
-        self.r *= rodrigues(&dpsi);
+        let rt = self.r.transpose();
+        let (w0, a0) = (rt * self.vc, rt * self.ac);
+        let wdot = a0 - self.omega.cross(&w0);
+        let rot = |tau: f64| self.r * rodrigues(&(self.omega * tau + self.alpha * (0.5 * tau * tau)));
+        let (rm, r1) = (rot(0.5 * dt), rot(dt));
+        let (wm, w1) = (w0 + wdot * (0.5 * dt), w0 + wdot * dt);
+        let omega1 = self.omega + self.alpha * dt;
+        self.xc += (self.vc + rm * wm * 4.0 + r1 * w1) * (dt / 6.0);
+        self.vc = r1 * w1;
+        self.ac = r1 * (omega1.cross(&w1) + wdot);
+        self.omega = omega1;
+        self.r = r1;
     }
 
     /// Origin acceleration in moving components (Eq. 37).
@@ -122,9 +154,10 @@ impl Frame {
         NodeMotion { x, xd, xdd, phi, phid, phidd }
     }
 
-    /// The updated frame from the motion of boundary nodes A and B (Eqs. 41-54), where `sb` = |x_B − x_A|
-    /// is the distance at which node B lies on the new x3 axis. Returns the new frame.
-    pub fn updated(&self, a: &NodeMotion, b: &NodeMotion) -> Frame {
+    /// The updated frame from the motion of boundary nodes A and B (Eqs. 41-54): origin at A, x3 along
+    /// the chord A→B, mean twist about it, ω from B's velocity; a_c and α as `rates` says. `self` is
+    /// the frame predicted over the step (or already updated in it). Returns the new frame.
+    pub fn updated(&self, a: &NodeMotion, b: &NodeMotion, rates: FrameRates) -> Frame {
         let w = skew(&self.omega);
         let al = skew(&self.alpha);
         // Origin follows node A (Eqs. 41-43).
@@ -154,7 +187,15 @@ impl Frame {
         let rel = r.transpose() * (ab - ac) - wn * wn * Vector3::new(0.0, 0.0, len);
         let al_old = dr.transpose() * self.alpha;
         let alpha = Vector3::new(-rel[1] / len, rel[0] / len, al_old[2] + 0.5 * (a.phidd[2] + b.phidd[2]));
-        Frame { xc, vc, ac, r, omega, alpha }
+        match rates {
+            FrameRates::NodeAccelerations => Frame { xc, vc, ac, r, omega, alpha },
+            FrameRates::StepDifferences { dt } => {
+                // The prediction advanced vc and ω by a_c Δt and α Δt from the start of the step.
+                let ac = self.ac + (vc - self.vc) / dt;
+                let alpha = al_old + (omega - om_old) / dt;
+                Frame { xc, vc, ac, r, omega, alpha }
+            }
+        }
     }
 }
 
@@ -198,10 +239,54 @@ mod tests {
         let edd = Vector3::new(0.0, psi.sin(), -psi.cos()) * (len * psid * psid) + Vector3::new(0.0, -psi.cos(), -psi.sin()) * (len * psidd);
         let zero = NodeMotion { x: Vector3::zeros(), xd: Vector3::zeros(), xdd: Vector3::zeros(), phi: Vector3::new(psi, 0.0, 0.0), phid: Vector3::new(psid, 0.0, 0.0), phidd: Vector3::new(psidd, 0.0, 0.0) };
         let b = NodeMotion { x: e, xd: ed, xdd: edd, ..zero };
-        let g = f.updated(&zero, &b);
+        let g = f.updated(&zero, &b, FrameRates::NodeAccelerations);
         assert!((g.r - rodrigues(&Vector3::new(psi, 0.0, 0.0))).norm() < 1e-12);
         assert!((g.omega - Vector3::new(psid, 0.0, 0.0)).norm() < 1e-12);
         assert!((g.alpha - Vector3::new(psidd, 0.0, 0.0)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn prediction_follows_an_origin_circling_with_the_frame() {
+        // A frame turning at constant ω about the fixed x1 axis, its origin on a circle of radius r
+        // about that axis (as substructure 2's frame in Section 5): the prediction must land on the
+        // exact motion; Simpson's rule leaves O(Δt⁵) in x_c.
+        let (w, r0, dt) = (1.6f64, 22.4f64, 0.02f64);
+        let exact = |t: f64| {
+            let rot = rodrigues(&Vector3::new(w * t, 0.0, 0.0));
+            let p = rot * Vector3::new(0.0, 0.0, r0);
+            let v = Vector3::new(w, 0.0, 0.0).cross(&p);
+            let a = Vector3::new(w, 0.0, 0.0).cross(&v);
+            Frame { xc: p, vc: v, ac: a, r: rot, omega: Vector3::new(w, 0.0, 0.0), alpha: Vector3::zeros() }
+        };
+        let mut f = exact(0.3);
+        f.predict(dt);
+        let g = exact(0.3 + dt);
+        assert!((f.r - g.r).norm() < 1e-14, "R");
+        assert!((f.vc - g.vc).norm() < 1e-12 * g.vc.norm(), "v_c {:?} against {:?}", f.vc, g.vc);
+        assert!((f.ac - g.ac).norm() < 1e-12 * g.ac.norm(), "a_c {:?} against {:?}", f.ac, g.ac);
+        assert!((f.xc - g.xc).norm() < 1e-9 * r0, "x_c off by {:e}", (f.xc - g.xc).norm());
+        // Without rotation it is the parabola of Eq. 34.
+        let mut h = Frame { xc: Vector3::new(1.0, 2.0, 3.0), vc: Vector3::new(0.5, -0.2, 0.1), ac: Vector3::new(0.3, 0.1, -0.4), r: Matrix3::identity(), omega: Vector3::zeros(), alpha: Vector3::zeros() };
+        let h0 = h;
+        h.predict(dt);
+        assert!((h.xc - (h0.xc + h0.vc * dt + h0.ac * (0.5 * dt * dt))).norm() < 1e-15);
+        assert!((h.vc - (h0.vc + h0.ac * dt)).norm() < 1e-15 && (h.ac - h0.ac).norm() < 1e-15);
+    }
+
+    #[test]
+    fn step_difference_rates_take_the_change_of_the_updated_velocities() {
+        // A frame predicted over Δt; the body's chord turns a little faster than predicted and node A
+        // moves a little faster: α and a_c grow by those velocity changes over Δt.
+        let dt = 0.02;
+        let f = Frame { xc: Vector3::zeros(), vc: Vector3::new(0.0, 1.0, 0.0), ac: Vector3::new(0.0, 0.0, -2.0), r: Matrix3::identity(), omega: Vector3::new(1.6, 0.0, 0.0), alpha: Vector3::new(0.2, 0.0, 0.0) };
+        let (len, dw, dv) = (20.0, 1e-3, Vector3::new(0.0, 2e-3, 0.0));
+        let zero = NodeMotion { x: Vector3::zeros(), xd: dv, xdd: Vector3::zeros(), phi: Vector3::zeros(), phid: Vector3::zeros(), phidd: Vector3::zeros() };
+        // Node B on the x3 axis with the extra chord rate dw about x1: relative velocity dv − dw ℓ e2.
+        let b = NodeMotion { x: Vector3::new(0.0, 0.0, len), xd: dv + Vector3::new(0.0, -dw * len, 0.0), ..zero };
+        let g = f.updated(&zero, &b, FrameRates::StepDifferences { dt });
+        assert!((g.omega - (f.omega + Vector3::new(dw, 0.0, 0.0))).norm() < 1e-12, "ω {:?}", g.omega);
+        assert!((g.alpha - (f.alpha + Vector3::new(dw / dt, 0.0, 0.0))).norm() < 1e-9, "α {:?}", g.alpha);
+        assert!((g.ac - (f.ac + dv / dt)).norm() < 1e-9, "a_c {:?}", g.ac);
     }
 
     #[test]

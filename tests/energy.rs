@@ -63,17 +63,30 @@ fn tip_at_2s(alpha: f64, dt: f64) -> f64 {
     s.outputs().tip[0]
 }
 
-/// Least-squares slope of log(error) against log(Δt).
+#[test]
+fn second_order_without_numerical_damping_against_a_moderate_reference() {
+    // The trapezoidal rule is second-order accurate; against a reference at Δt = 6.25e-4 s (itself
+    // converged to 1e-8 m, see the ignored test above for why not 1.25e-4 s), over Δt = 0.02 ... 0.005 s.
+    let p = observed_order_against(0.0, 6.25e-4, &[0.02, 0.01, 0.005]);
+    assert!((1.8..=2.2).contains(&p), "observed order {p} for α = 0");
+}
+
+/// Least-squares slope of log(error) against log(Δt), against a run at Δt = 1.25e-4 s.
 fn observed_order(alpha: f64) -> f64 {
-    let reference = tip_at_2s(alpha, 1.25e-4);
-    let pts: Vec<(f64, f64)> = [0.02, 0.01, 0.005, 0.0025].iter().map(|&dt| (f64::ln(dt), f64::ln((tip_at_2s(alpha, dt) - reference).abs()))).collect();
+    observed_order_against(alpha, 1.25e-4, &[0.02, 0.01, 0.005, 0.0025])
+}
+
+fn observed_order_against(alpha: f64, dt_ref: f64, dts: &[f64]) -> f64 {
+    let reference = tip_at_2s(alpha, dt_ref);
+    let pts: Vec<(f64, f64)> = dts.iter().map(|&dt| (f64::ln(dt), f64::ln((tip_at_2s(alpha, dt) - reference).abs()))).collect();
+    eprintln!("α = {alpha}: reference {reference}; (ln Δt, ln error): {pts:?}");
     let n = pts.len() as f64;
     let (mx, my) = (pts.iter().map(|p| p.0).sum::<f64>() / n, pts.iter().map(|p| p.1).sum::<f64>() / n);
     pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum::<f64>() / pts.iter().map(|p| (p.0 - mx).powi(2)).sum::<f64>()
 }
 
 #[test]
-#[ignore = "known failure (issue 2 note): with α = 0 and frames updated every step the run grows unstable below Δt ≈ 1e-3 s (the reference run at 1.25e-4 s diverges near 0.8 s); with the frame velocity and acceleration updates frozen it is stable"]
+#[ignore = "known failure (issue 2 note): the α = 0 reference run at Δt = 1.25e-4 s gains 0.2 % energy in 2 s (multipliers ring at very small steps with an update every step), so it is 5.6e-5 m off the converged tip; the test below uses a coarser reference"]
 fn second_order_without_numerical_damping() {
     let p = observed_order(0.0);
     assert!((1.8..=2.2).contains(&p), "observed order {p} for α = 0");

@@ -46,9 +46,6 @@ def irregular_grid(dt, seconds, seed=5):
     return steps
 
 
-@pytest.mark.xfail(strict=True, reason="known failure (issue 3 note): root.F3, the axial root force, carries the axial "
-                   "ringing of the multipliers, which an irregular grid (substeps dt/4..dt) damps differently: "
-                   "42.9 N against 5.5 N between dt and dt/2 at whole seconds")
 def test_irregular_grid_within_discretization_error(instance):
     """Max over whole seconds 1..4 of |irregular - regular(dt)| is at most |regular(dt/2) - regular(dt)|
     for every output (plus 1e-9 of the signal's size for the Newton tolerance)."""

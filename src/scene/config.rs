@@ -102,6 +102,10 @@ pub struct SceneConfig {
     /// Model of every substructure. (default: Craig-Bampton fixed-fixed, the paper's 33-DOF model,
     /// the cheapest that follows the full FE model of Section 5 within 0.1 %; `full_fe()` for 132 DOF)
     pub reduction: Reduction,
+    /// Take the updated frames' origin acceleration and angular acceleration from the boundary nodes'
+    /// accelerations, as the paper's Eqs. 43 and 52-54 do, instead of from the change of the frame's
+    /// velocities over the step (`frame::FrameRates`). For stability studies. (default: false)
+    pub paper_frame_rates: bool,
     /// Overrides `reduction` per substructure, inner to outer, e.g. "ff,full,fr". (default: empty)
     pub reduction_per_substructure: String,
     /// Fixed-interface modes per reduced substructure: N integers (inner to outer), one integer for
@@ -141,6 +145,7 @@ impl Default for SceneConfig {
             rotor_speed0: 0.0,
             azimuth0: 0.0,
             reduction: Reduction::FixedFixed,
+            paper_frame_rates: false,
             reduction_per_substructure: String::new(),
             modes: String::new(),
             mode_cutoff: 0.0,

@@ -117,6 +117,7 @@ impl Scene {
             update_frames: cfg.update_frames,
             frame_update_tol: cfg.frame_update_tol,
             frame_gap_tol: 1e-6,
+            paper_frame_rates: cfg.paper_frame_rates,
             geometric_stiffness: cfg.geometric_stiffness,
             gravity: Vector3::from(cfg.gravity),
             length,

@@ -1,0 +1,293 @@
+"""Draws the study's charts from the CSVs that `cargo run --release --example study` writes, and writes
+the fitted scaling exponents (scaling_fit.csv) and a short summary (summary.md) beside them.
+
+    .venv/bin/python examples/study.py [--dir out/study]
+
+pareto.png       speed against accuracy, every configuration of the Section 5 scene, with the Pareto front
+convergence.png  the reference's convergence in dt, and mesh / substructure refinement of the full model
+stability.png    stable / inaccurate / failed runs over alpha and dt, with the failure reason per cell
+scaling.png      wall time per step against elements per substructure and number of substructures
+"""
+
+import argparse
+import csv
+import math
+import pathlib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+# Time axis: the CPU time of the one thread running the scene. On an idle core it equals the wall time;
+# on a shared machine the wall time (also in the CSVs) is inflated by other processes.
+X = "cpu_median"
+FAILED = ("newton", "diverged", "frames", "step", "energy", "drift", "gap")
+
+
+def read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(s):
+    return float(s) if s not in ("", None) else math.nan
+
+
+def pareto_front(points):
+    """Indices of the points (x, y) that no other point beats in both (smaller is better)."""
+    order = sorted(range(len(points)), key=lambda i: (points[i][0], points[i][1]))
+    front, best = [], math.inf
+    for i in order:
+        if points[i][1] < best:
+            front.append(i)
+            best = points[i][1]
+    return front
+
+
+def is_paper(r):
+    return r["dt"] == "0.02" and r["substructures"] == "2" and (
+        (r["family"] == "fixed-fixed" and r["label"] == "3+12") or (r["family"] == "fixed-free" and r["label"] == "9+12"))
+
+
+def plot_pareto(d, summary):
+    rows = read(d / "pareto.csv")
+    styles = {"full FE": ("k", "s"), "fixed-fixed": ("tab:blue", "o"), "fixed-free": ("tab:orange", "^"),
+              "4 x 5 full FE": ("0.4", "D"), "4 x 5 fixed-fixed": ("tab:cyan", "p"), "4 x 5 fixed-free": ("tab:red", "v")}
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.5), sharex=True)
+    ceiling = 10.0
+    for ax, key, title in [(axes[0], "err_tip1", "tip $\\bar x_1$"), (axes[1], "err_F1", "root force $F_1$")]:
+        good = [r for r in rows if r["status"] not in FAILED]
+        for fam, (c, m) in styles.items():
+            g = [r for r in good if r["family"] == fam]
+            if g:
+                ax.scatter([num(r[X]) for r in g], [num(r[key]) for r in g], c=c, marker=m, s=22, label=fam)
+            f = [r for r in rows if r["family"] == fam and r["status"] in FAILED]
+            if f:
+                ax.scatter([num(r[X]) for r in f], [ceiling] * len(f), c=c, marker="x", s=18, alpha=0.6)
+        pts = [(num(r[X]), num(r[key])) for r in good]
+        front = [good[i] for i in pareto_front(pts)]
+        if front:
+            ax.step([num(r[X]) for r in front], [num(r[key]) for r in front], where="post", c="g", lw=1.2,
+                    label="Pareto front (runs that did not fail)")
+            for r in front:
+                ax.annotate(f"{r['family']} {r['label']}", (num(r[X]), num(r[key])), fontsize=6, color="g",
+                            xytext=(3, -8), textcoords="offset points")
+        for r in rows:
+            if is_paper(r):
+                y = num(r[key]) if r["status"] not in FAILED else ceiling
+                ax.scatter([num(r[X])], [y], s=140, facecolors="none", edgecolors="m", lw=1.5)
+                ax.annotate(f"paper 33 DOF {r['family']}" + (f" ({r['status']})" if r["status"] in FAILED else ""),
+                            (num(r[X]), y), fontsize=7, color="m", xytext=(6, 6), textcoords="offset points")
+        ax.axhline(0.05, c="0.6", ls=":", lw=1)
+        ax.text(ax.get_xlim()[0] if False else 0.02, 0.055, "5 % (inaccurate above)", fontsize=7, color="0.4")
+        ax.axhline(ceiling, c="r", ls="--", lw=0.8)
+        ax.text(0.02, ceiling * 1.15, "failed runs (x, at the time they ran before failing)", fontsize=7, color="r")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_ylim(1e-4, ceiling * 2.5)
+        ax.set_xlabel("time for the 30 s scene, s (one core, in process, median of repeats; thread CPU time)")
+        ax.set_ylabel(f"RMS error of {title} over 10-30 s / RMS")
+        ax.set_title(f"error in {title} against the full FE reference")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=7, loc="lower left")
+    fig.suptitle("Speed against accuracy: every configuration of the Section 5 scene (2 x 10 elements unless 4 x 5)")
+    fig.tight_layout()
+    fig.savefig(d / "pareto.png", dpi=110)
+    plt.close(fig)
+    n_fail = sum(r["status"] in FAILED for r in rows)
+    summary.append(f"- Pareto: {len(rows)} configurations, {n_fail} failed, "
+                   f"{sum(r['status'] == 'inaccurate' for r in rows)} inaccurate, {sum(r['status'] == 'ok' for r in rows)} ok.")
+    for r in rows:
+        if is_paper(r) or r["family"] == "full FE":
+            summary.append(f"  - {r['family']} {r['label']}: {r['n_dof']} DOF, {num(r[X]):.3f} s (wall {num(r['wall_median']):.3f} s), "
+                           f"errors tip {num(r['err_tip1']):.2e}, F1 {num(r['err_F1']):.2e}, {r['status']} {r['reason']}")
+
+
+def plot_convergence(d, summary):
+    lad = read(d / "dt_convergence.csv")
+    mesh = read(d / "mesh_convergence.csv")
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+    ax = axes[0]
+    dt = np.array([num(r["dt"]) for r in lad])
+    for key, lab, m in [("rms_change_tip1", "tip $\\bar x_1$: |ΔRMS| / RMS on halving Δt", "o"),
+                        ("rms_change_F1", "root $F_1$: |ΔRMS| / RMS", "s"),
+                        ("diff_to_half_tip1", "tip $\\bar x_1$: RMS(x − x$_{Δt/2}$) / RMS", "^"),
+                        ("diff_to_half_F1", "root $F_1$: RMS(x − x$_{Δt/2}$) / RMS", "v")]:
+        y = np.array([num(r[key]) for r in lad])
+        ax.loglog(dt, y, marker=m, label=lab)
+    ax.axhline(1e-3, c="r", ls=":", lw=1)
+    ax.text(dt.min(), 1.1e-3, "0.1 %", color="r", fontsize=8)
+    ref = next(r for r in lad if r["is_reference"] == "1")
+    ax.axvline(num(ref["dt"]), c="g", ls="--", lw=1)
+    ax.text(num(ref["dt"]) * 1.05, 2e-5, f"reference Δt = {ref['dt']} s", color="g", fontsize=8, rotation=90)
+    for r in lad:
+        if r["failure"]:
+            ax.text(num(r["dt"]), 2e-3, "failed", fontsize=7, color="r", rotation=90)
+    ax.set_xlabel("Δt, s")
+    ax.set_ylabel("change when Δt is halved")
+    ax.set_title("Full FE reference (2 x 10 elements): convergence in Δt")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    for key, lab, m in [("err_tip1", "tip $\\bar x_1$", "o"), ("err_F1", "root $F_1$", "s")]:
+        ax.semilogy([int(r["n_dof"]) for r in mesh], [num(r[key]) for r in mesh], m, label=lab)
+    for r in mesh:
+        ax.annotate(f"{r['substructures']}x{r['elements']}", (int(r["n_dof"]), num(r["err_tip1"])), fontsize=7,
+                    xytext=(4, 2), textcoords="offset points")
+    ax.set_xlabel("DOF of the full FE model")
+    ax.set_ylabel("RMS difference from the 2 x 10 reference / RMS")
+    ax.set_title(f"Mesh and substructure refinement (full FE, Δt = {mesh[0]['dt']} s)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.suptitle("Convergence panel (not on the Pareto chart: these change the model, not its solution)")
+    fig.tight_layout()
+    fig.savefig(d / "convergence.png", dpi=110)
+    plt.close(fig)
+    summary.append(f"- Reference: full FE, 2 x 10 elements, Δt = {ref['dt']} s; halving Δt changes the RMS of tip x1 "
+                   f"over 10-30 s by {100 * num(ref['rms_change_tip1']):.3f} % and of F1 by {100 * num(ref['rms_change_F1']):.4f} % "
+                   f"(RMS of the difference: {100 * num(ref['diff_to_half_tip1']):.3f} %, {100 * num(ref['diff_to_half_F1']):.3f} %).")
+    for r in mesh:
+        summary.append(f"  - mesh {r['substructures']} x {r['elements']} ({r['n_dof']} DOF): difference from the reference "
+                       f"tip {num(r['err_tip1']):.2e}, F1 {num(r['err_F1']):.2e}")
+
+
+STATUS = ["ok", "inaccurate", "energy", "drift", "gap", "newton", "diverged", "frames", "step"]
+COLORS = ["#4daf4a", "#ffd92f", "#fc8d62", "#8da0cb", "#a6761d", "#e41a1c", "#7f0000", "#984ea3", "#555555"]
+SHORT = {"ok": "", "inaccurate": "", "energy": "E", "drift": "C", "gap": "G", "newton": "N", "diverged": "NaN",
+         "frames": "F", "step": "S"}
+
+
+def plot_stability(d, summary):
+    rows = read(d / "stability.csv")
+    panels = sorted({(int(r["panel"]), r["model"], r["variant"]) for r in rows})
+    alphas = sorted({num(r["alpha"]) for r in rows})
+    dts = sorted({num(r["dt"]) for r in rows})
+    ncol = 3
+    nrow = math.ceil(len(panels) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(5.2 * ncol, 3.9 * nrow), squeeze=False)
+    cmap = ListedColormap(COLORS)
+    for ax, (p, model, variant) in zip(axes.flat, panels):
+        grid = np.full((len(alphas), len(dts)), np.nan)
+        for r in rows:
+            if int(r["panel"]) != p:
+                continue
+            i, j = alphas.index(num(r["alpha"])), dts.index(num(r["dt"]))
+            grid[i, j] = STATUS.index(r["status"])
+            err = max(num(r["err_tip1"]), num(r["err_F1"]))
+            if r["status"] in ("ok", "inaccurate"):
+                txt = f"{100 * err:.2g}%"
+            else:
+                txt = SHORT[r["status"]]
+                if r["t_fail"]:
+                    txt += f"\n{num(r['t_fail']):.0f}s"
+            ax.text(j, i, txt, ha="center", va="center", fontsize=6.5)
+        ax.imshow(grid, cmap=cmap, vmin=-0.5, vmax=len(STATUS) - 0.5, origin="lower", aspect="auto")
+        ax.set_xticks(range(len(dts)), [f"{x:g}" for x in dts], fontsize=7)
+        ax.set_yticks(range(len(alphas)), [f"{a:g}" for a in alphas], fontsize=7)
+        ax.set_xlabel("Δt, s", fontsize=8)
+        ax.set_ylabel("α", fontsize=8)
+        ax.set_title(f"{model} / {variant}", fontsize=9)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.axis("off")
+    handles = [plt.Rectangle((0, 0), 1, 1, color=c) for c in COLORS]
+    labels = ["stable (RMS error shown)", "inaccurate (> 5 %)", "E: energy balance > 5 %", "C: constraint drift > 1e-6 L",
+              "G: frame gap > 5 % of L_sub", "N: Newton not converged (t)", "NaN: state non-finite", "F: frame updates not converged",
+              "S: other step error"]
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8)
+    fig.suptitle("Stability map of the Section 5 scene: cells are runs over 30 s; failure reason per cell")
+    fig.tight_layout(rect=(0, 0.06, 1, 0.97))
+    fig.savefig(d / "stability.png", dpi=110)
+    plt.close(fig)
+    for p, model, variant in panels:
+        rs = [r for r in rows if int(r["panel"]) == p]
+        counts = {s: sum(r["status"] == s for r in rs) for s in STATUS}
+        summary.append(f"- stability {model} / {variant}: " + ", ".join(f"{k} {v}" for k, v in counts.items() if v))
+
+
+def fit(x, y):
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    k, c = np.polyfit(np.log(x), np.log(y), 1)
+    return k, math.exp(c)
+
+
+def plot_scaling(d, summary):
+    rows = read(d / "scaling.csv")
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.8))
+    fits = []
+    for ax, sweep, xkey, xlabel in [(axes[0], "elements", "elements", "elements per substructure (2 substructures)"),
+                                    (axes[1], "substructures", "substructures", "substructures (10 elements each)")]:
+        for model, c in [(m, c) for m, c in zip(sorted({r["model"] for r in rows if r["sweep"] == sweep}), ["k", "tab:blue"])]:
+            rs = [r for r in rows if r["sweep"] == sweep and r["model"] == model]
+            x = [int(r[xkey]) for r in rs]
+            y = [num(r["cpu_us_per_step"]) for r in rs]
+            k, c0 = fit(x, y)
+            fits.append((sweep, model, xkey, k))
+            if len(x) > 3:
+                fits.append((sweep, model, f"{xkey} (from {x[2]} on)", fit(x[2:], y[2:])[0]))
+            ax.loglog(x, y, "o-", c=c, label=f"{model}: slope {k:.2f}")
+            xs = np.array([min(x), max(x)])
+            ax.loglog(xs, c0 * xs ** k, ":", c=c, lw=0.8)
+            if model == "full FE":
+                dof = [int(r["n_dof"]) for r in rs]
+                kd, _ = fit(dof, y)
+                fits.append((sweep, model, "n_dof", kd))
+                axes[2].loglog(dof, y, "o-", label=f"full FE, {sweep} sweep: slope {kd:.2f} in DOF")
+            else:
+                for xi, yi, r in zip(x, y, rs):
+                    ax.annotate(f"{r['n_dof']}", (xi, yi), fontsize=6, xytext=(2, -9), textcoords="offset points", color=c)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("time per step, µs (100 steps, median, thread CPU time)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    ax = axes[2]
+    ax.set_xlabel("DOF")
+    ax.set_ylabel("time per step, µs")
+    ax.set_title("full FE model against its DOF")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    axes[0].set_title("mesh refinement (numbers: DOF of the reduced model)", fontsize=9)
+    axes[1].set_title("substructure count", fontsize=9)
+    fig.suptitle("Scaling: time per step (thread CPU time, one core), log-log with fitted exponents")
+    fig.tight_layout()
+    fig.savefig(d / "scaling.png", dpi=110)
+    plt.close(fig)
+    with open(d / "scaling_fit.csv", "w") as f:
+        f.write("sweep,model,against,exponent\n")
+        for s, m, x, k in fits:
+            f.write(f"{s},{m},{x},{k:.3f}\n")
+    for s, m, x, k in fits:
+        summary.append(f"- scaling ({s} sweep) {m}: time per step ∝ {x}^{k:.2f}")
+    for r in rows:
+        summary.append(f"  - {r['sweep']} {r['model']} {r['substructures']} x {r['elements']}: {r['n_dof']} DOF, "
+                       f"{num(r['cpu_us_per_step']):.0f} µs/step (wall {num(r['us_per_step']):.0f}), {num(r['iterations_per_step']):.2f} iterations/step, "
+                       f"{num(r['updates_per_step']):.2f} frame updates/step, setup {num(r['setup_s']):.3f} s")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dir", default=str(ROOT / "out" / "study"))
+    a = ap.parse_args()
+    d = pathlib.Path(a.dir)
+    summary = ["# Study summary (generated by examples/study.py)", ""]
+    settings = d / "settings.csv"
+    if settings.is_file():
+        summary.append("Settings: " + ", ".join(f"{r['key']}={r['value']}" for r in read(settings)))
+        summary.append("")
+    for name, f in [("pareto.csv", plot_pareto), ("dt_convergence.csv", plot_convergence),
+                    ("stability.csv", plot_stability), ("scaling.csv", plot_scaling)]:
+        if (d / name).is_file():
+            f(d, summary)
+        else:
+            print(f"study.py: {d / name} not found, skipped")
+    (d / "summary.md").write_text("\n".join(summary) + "\n")
+    print("\n".join(summary))
+    for p in sorted(d.glob("*.png")):
+        print("wrote", p)
+
+
+if __name__ == "__main__":
+    main()

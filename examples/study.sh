@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The study (issue 5, sections 1-3): builds the study example, runs every configuration in process
+# (out/study/*.csv), sets up the Python environment and draws the charts (out/study/*.png, summary.md).
+# Arguments go to the study example, e.g. `frame_update_tol=1e-3`, `sections=pareto,scaling`,
+# `repeats=5`, `out=out/study-1mm` (see the header of examples/study.rs).
+# Takes about 4-5 minutes on 2 cores (the timed sections run on one thread, the stability map on two).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+out="out/study"
+for a in "$@"; do
+    case "$a" in out=*) out="${a#out=}" ;; esac
+done
+cargo build --release --example study
+target/release/examples/study "$@"
+bash tests/setup_venv.sh
+"$root/.venv/bin/python" examples/study.py --dir "$out"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{c8b2048a-f4de-6475-5350-8527bd1b5312}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{04a5bf6e-47e0-f981-5731-3387cc913e00}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -277,6 +277,9 @@
     </ScalarVariable>
     <ScalarVariable name="skip_torsion_modes" valueReference="78" description="Leave torsion-dominated fixed-interface modes out of the mode set (the paper&apos;s mode set had no torsional inertia)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="modes_omega" valueReference="79" description="Rotor speed at which the fixed-interface modes are computed (Eq. 56 stiffness); negative (the default -1) means Omega_n, 0 the standstill modes. Unused with reduction 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="-1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -34,3 +34,17 @@ def test_fixed_fixed_follows_the_full_model_and_fixed_free_does_not(runs):
         fr = deviation(runs[0], runs[2], name)
         assert ff < 0.02, (name, ff)
         assert fr >= 3 * ff, (name, fr, ff)
+
+
+def test_modes_omega_reaches_the_mode_computation(instance):
+    """modes_omega: the default (negative, meaning Omega_n) and an explicit Omega_n give bit-identical
+    runs; the standstill modes (modes_omega = 0) give a different basis and so a different run."""
+    from conftest import co_simulate
+
+    def run(extra):
+        params = {"reduction": 1, "frame_update_tol": 1e-3, **extra}
+        return co_simulate(instance(), [0.2] * 15, params=params)[1]
+
+    default, explicit, standstill = run({}), run({"modes_omega": 1.6}), run({"modes_omega": 0.0})
+    assert np.array_equal(default, explicit)
+    assert np.max(np.abs(standstill - default)) > 1e-9

@@ -403,6 +403,8 @@ pub static VARIABLES: &[Variable] = &[
     var("mode_cutoff", 76, RADS, Range::at_least(0.0), "Keep the fixed-interface modes below this circular frequency instead of a count (Eq. 26); 0 = off. Setting it together with modes is an error", real!(cfg.mode_cutoff)),
     var("reduction_per_substructure", 77, NONE, Range::ANY, "Model per substructure, inner to outer, e.g. 'ff,full,fr' (full, ff = fixed-fixed, fr = fixed-free); overrides reduction when set", string!(cfg.reduction_per_substructure)),
     var("skip_torsion_modes", 78, NONE, Range::ANY, "Leave torsion-dominated fixed-interface modes out of the mode set (the paper's mode set had no torsional inertia)", boolean!(cfg.skip_torsion_modes)),
+    // A negative value is the sentinel for "= Omega_n" (0 rad/s is a real choice: the standstill modes).
+    var("modes_omega", 79, RADS, Range::ANY, "Rotor speed at which the fixed-interface modes are computed (Eq. 56 stiffness); negative (the default -1) means Omega_n, 0 the standstill modes. Unused with reduction 0", Binding::Real { get: |p| p.cfg.modes_omega.unwrap_or(-1.0), set: |p, v| p.cfg.modes_omega = if v < 0.0 { None } else { Some(v) } }),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

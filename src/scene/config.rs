@@ -110,7 +110,8 @@ pub struct SceneConfig {
     pub modes: String,
     /// Keep the modes below this circular frequency instead (Eq. 26), rad/s; 0 = off. (default: 0)
     pub mode_cutoff: f64,
-    /// Rotor speed at which the modes are computed (Eq. 56), rad/s; None means Omega_n. (default: None)
+    /// Rotor speed at which the modes are computed (Eq. 56), rad/s; None means Omega_n (the FMU
+    /// parameter `modes_omega` maps a negative value to None). (default: None)
     pub modes_omega: Option<f64>,
     /// Leave torsion-dominated modes out of the mode set. (default: false)
     pub skip_torsion_modes: bool,

@@ -60,32 +60,44 @@ def plot_pareto(d, summary):
     fig, axes = plt.subplots(1, 2, figsize=(13, 5.5), sharex=True)
     ceiling = 10.0
     for ax, key, title in [(axes[0], "err_tip1", "tip $\\bar x_1$"), (axes[1], "err_F1", "root force $F_1$")]:
-        good = [r for r in rows if r["status"] not in FAILED]
+        # Three kinds of point: passed every criterion (filled); completed the 30 s but broke a run
+        # criterion such as the energy balance (hollow, at its error); stopped by a step error (x, at the
+        # ceiling, at the time it ran before failing).
+        done = [r for r in rows if math.isfinite(num(r[key]))]
         for fam, (c, m) in styles.items():
-            g = [r for r in good if r["family"] == fam]
+            g = [r for r in done if r["family"] == fam and r["status"] not in FAILED]
             if g:
-                ax.scatter([num(r[X]) for r in g], [num(r[key]) for r in g], c=c, marker=m, s=22, label=fam)
-            f = [r for r in rows if r["family"] == fam and r["status"] in FAILED]
+                ax.scatter([num(r[X]) for r in g], [num(r[key]) for r in g], c=c, marker=m, s=24, label=fam)
+            h = [r for r in done if r["family"] == fam and r["status"] in FAILED]
+            if h:
+                ax.scatter([num(r[X]) for r in h], [num(r[key]) for r in h], facecolors="none", edgecolors=c, marker=m,
+                           s=24, label=None if g else fam)
+            f = [r for r in rows if r["family"] == fam and not math.isfinite(num(r[key]))]
             if f:
                 ax.scatter([num(r[X]) for r in f], [ceiling] * len(f), c=c, marker="x", s=18, alpha=0.6)
-        pts = [(num(r[X]), num(r[key])) for r in good]
-        front = [good[i] for i in pareto_front(pts)]
-        if front:
-            ax.step([num(r[X]) for r in front], [num(r[key]) for r in front], where="post", c="g", lw=1.2,
-                    label="Pareto front (runs that did not fail)")
-            for r in front:
-                ax.annotate(f"{r['family']} {r['label']}", (num(r[X]), num(r[key])), fontsize=6, color="g",
+        for pool, colour, lab in [([r for r in done if r["status"] not in FAILED], "g", "Pareto front, runs passing every criterion"),
+                                  (done, "0.5", "Pareto front, all completed runs")]:
+            front = [pool[i] for i in pareto_front([(num(r[X]), num(r[key])) for r in pool])]
+            if not front:
+                continue
+            ax.step([num(r[X]) for r in front], [num(r[key]) for r in front], where="post", c=colour, lw=1.2, label=lab)
+            for r in (front if colour == "g" else []):
+                ax.annotate(f"{r['family']} {r['label']}", (num(r[X]), num(r[key])), fontsize=6, color=colour,
                             xytext=(3, -8), textcoords="offset points")
         for r in rows:
             if is_paper(r):
-                y = num(r[key]) if r["status"] not in FAILED else ceiling
+                y = num(r[key]) if math.isfinite(num(r[key])) else ceiling
                 ax.scatter([num(r[X])], [y], s=140, facecolors="none", edgecolors="m", lw=1.5)
+                off = (6, 8) if r["family"] == "fixed-fixed" else (6, -16)
                 ax.annotate(f"paper 33 DOF {r['family']}" + (f" ({r['status']})" if r["status"] in FAILED else ""),
-                            (num(r[X]), y), fontsize=7, color="m", xytext=(6, 6), textcoords="offset points")
+                            (num(r[X]), y), fontsize=7, color="m", xytext=off, textcoords="offset points")
         ax.axhline(0.05, c="0.6", ls=":", lw=1)
-        ax.text(ax.get_xlim()[0] if False else 0.02, 0.055, "5 % (inaccurate above)", fontsize=7, color="0.4")
+        ax.text(0.99, 0.055, "5 % (inaccurate above)", fontsize=7, color="0.4", ha="right", transform=ax.get_yaxis_transform())
+        ax.text(0.99, 1.2e-4, "filled: passes every criterion; hollow: completed, a run criterion broken (see status in pareto.csv)",
+                fontsize=6.5, color="0.3", ha="right", transform=ax.get_yaxis_transform())
         ax.axhline(ceiling, c="r", ls="--", lw=0.8)
-        ax.text(0.02, ceiling * 1.15, "failed runs (x, at the time they ran before failing)", fontsize=7, color="r")
+        ax.text(0.01, ceiling * 1.15, "step failed (x, at the time run before failing)", fontsize=7, color="r",
+                transform=ax.get_yaxis_transform())
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_ylim(1e-4, ceiling * 2.5)
@@ -93,7 +105,7 @@ def plot_pareto(d, summary):
         ax.set_ylabel(f"RMS error of {title} over 10-30 s / RMS")
         ax.set_title(f"error in {title} against the full FE reference")
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=7, loc="lower left")
+    axes[0].legend(fontsize=6.5, loc="lower left", ncol=2)
     fig.suptitle("Speed against accuracy: every configuration of the Section 5 scene (2 x 10 elements unless 4 x 5)")
     fig.tight_layout()
     fig.savefig(d / "pareto.png", dpi=110)
@@ -124,9 +136,9 @@ def plot_convergence(d, summary):
     ref = next(r for r in lad if r["is_reference"] == "1")
     ax.axvline(num(ref["dt"]), c="g", ls="--", lw=1)
     ax.text(num(ref["dt"]) * 1.05, 2e-5, f"reference Δt = {ref['dt']} s", color="g", fontsize=8, rotation=90)
-    for r in lad:
-        if r["failure"]:
-            ax.text(num(r["dt"]), 2e-3, "failed", fontsize=7, color="r", rotation=90)
+    failed = [f"Δt = {r['dt']} s failed: {r['failure'][:60]}" for r in lad if r["failure"]]
+    if failed:
+        ax.text(0.02, 0.97, "\n".join(failed), transform=ax.transAxes, fontsize=6.5, color="r", va="top")
     ax.set_xlabel("Δt, s")
     ax.set_ylabel("change when Δt is halved")
     ax.set_title("Full FE reference (2 x 10 elements): convergence in Δt")
@@ -182,6 +194,8 @@ def plot_stability(d, summary):
                 txt = f"{100 * err:.2g}%"
             else:
                 txt = SHORT[r["status"]]
+                if r["status"] == "energy":
+                    txt += f" {100 * num(r['energy_rel']):.0f}%"
                 if r["t_fail"]:
                     txt += f"\n{num(r['t_fail']):.0f}s"
             ax.text(j, i, txt, ha="center", va="center", fontsize=6.5)
@@ -194,7 +208,7 @@ def plot_stability(d, summary):
     for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
     handles = [plt.Rectangle((0, 0), 1, 1, color=c) for c in COLORS]
-    labels = ["stable (RMS error shown)", "inaccurate (> 5 %)", "E: energy balance > 5 %", "C: constraint drift > 1e-6 L",
+    labels = ["stable (RMS error shown)", "inaccurate (> 5 %)", "E: energy balance > 5 % (value shown)", "C: constraint drift > 1e-6 L",
               "G: frame gap > 5 % of L_sub", "N: Newton not converged (t)", "NaN: state non-finite", "F: frame updates not converged",
               "S: other step error"]
     fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8)
@@ -220,7 +234,8 @@ def plot_scaling(d, summary):
     fits = []
     for ax, sweep, xkey, xlabel in [(axes[0], "elements", "elements", "elements per substructure (2 substructures)"),
                                     (axes[1], "substructures", "substructures", "substructures (10 elements each)")]:
-        for model, c in [(m, c) for m, c in zip(sorted({r["model"] for r in rows if r["sweep"] == sweep}), ["k", "tab:blue"])]:
+        for model in sorted({r["model"] for r in rows if r["sweep"] == sweep}):
+            c = "k" if model == "full FE" else "tab:blue"
             rs = [r for r in rows if r["sweep"] == sweep and r["model"] == model]
             x = [int(r[xkey]) for r in rs]
             y = [num(r["cpu_us_per_step"]) for r in rs]

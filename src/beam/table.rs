@@ -1,4 +1,6 @@
 //! Blade section tables: the project's CSV format (see `resources/paper_blade.csv` for its header).
+//! OpenFAST decks (ElastoDyn and BeamDyn blade files) are read into the same table by
+//! [`crate::beam::openfast`].
 
 use crate::beam::element::Section;
 use crate::error::SolverError;
@@ -27,6 +29,9 @@ pub struct Station {
     pub g: f64,
     /// Density, kg/m³.
     pub rho: f64,
+    /// Torsional mass moment per length ρ(I1'+I2'), kg m, when given on its own (CSV column
+    /// `rho_ip_kgm`, BeamDyn's i_plr); `None` means ρ·(I1 + I2), a section of one material.
+    pub rho_ip: Option<f64>,
 }
 
 /// A uniform test blade: every station equal.
@@ -55,10 +60,12 @@ impl Default for UniformBlade {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BladeTable {
     pub stations: Vec<Station>,
+    /// What an import did that a user should know (factors applied, data left unused), for the log.
+    pub notes: Vec<String>,
 }
 
 const COLUMNS: [&str; 9] = ["r_m", "area_m2", "i1_m4", "i2_m4", "k_m4", "twist_deg", "e_pa", "g_pa", "rho_kgm3"];
-const OPTIONAL: [&str; 1] = ["chord_m"];
+const OPTIONAL: [&str; 2] = ["chord_m", "rho_ip_kgm"];
 
 impl BladeTable {
     /// The built-in Section 5 blade.
@@ -68,24 +75,24 @@ impl BladeTable {
 
     /// A uniform blade with two stations.
     pub fn uniform(u: &UniformBlade) -> Result<BladeTable, SolverError> {
-        let st = |r| Station { r, area: u.area, i1: u.i1, i2: u.i2, k: u.k, twist: u.twist, e: u.e, g: u.g, rho: u.rho };
-        let t = BladeTable { stations: vec![st(0.0), st(u.length)] };
+        let st = |r| Station { r, area: u.area, i1: u.i1, i2: u.i2, k: u.k, twist: u.twist, e: u.e, g: u.g, rho: u.rho, rho_ip: None };
+        let t = BladeTable { stations: vec![st(0.0), st(u.length)], notes: Vec::new() };
         t.check("uniform blade")?;
         Ok(t)
     }
 
-    /// Reads a table file; errors name the file, line and column.
+    /// Reads a blade file of any supported format (detected by content: the project's CSV, an
+    /// ElastoDyn blade file, a BeamDyn blade or primary file); errors name the file, line and column.
+    /// OpenFAST blade files give fractions of the blade length only: see [`crate::beam::openfast`].
     pub fn from_file(path: &std::path::Path) -> Result<BladeTable, SolverError> {
-        let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| SolverError::Blade(format!("{name}: cannot read: {e}")))?;
-        BladeTable::parse(&text, &name)
+        crate::beam::openfast::read_files(&[path.to_path_buf()], None)
     }
 
     /// Parses the CSV format. Lines starting with '#' and blank lines are skipped; the first other line
     /// is the header. CRLF line endings are accepted.
     pub fn parse(text: &str, name: &str) -> Result<BladeTable, SolverError> {
         let err = |line: usize, msg: String| SolverError::Blade(format!("{name}:{line}: {msg}"));
-        let mut header: Option<(usize, Vec<usize>)> = None; // (column count, index of each required column)
+        let mut header: Option<(usize, Vec<usize>, Option<usize>)> = None; // (column count, index of each required column, of rho_ip_kgm)
         let mut stations = Vec::new();
         for (i, raw) in text.lines().enumerate() {
             let lineno = i + 1;
@@ -111,9 +118,9 @@ impl BladeTable {
                             None => return Err(err(lineno, format!("missing column '{col}'"))),
                         }
                     }
-                    header = Some((cells.len(), idx));
+                    header = Some((cells.len(), idx, cells.iter().position(|c| *c == "rho_ip_kgm")));
                 }
-                Some((ncol, idx)) => {
+                Some((ncol, idx, ip_col)) => {
                     if cells.len() != *ncol {
                         return Err(err(lineno, format!("{} cells, the header has {ncol}", cells.len())));
                     }
@@ -138,19 +145,29 @@ impl BladeTable {
                             return Err(err(lineno, format!("column {} (r_m): radius {} is not greater than the previous {}", idx[0] + 1, v[0], prev.r)));
                         }
                     }
-                    stations.push(Station { r: v[0], area: v[1], i1: v[2], i2: v[3], k: v[4], twist: v[5].to_radians(), e: v[6], g: v[7], rho: v[8] });
+                    let rho_ip = match ip_col {
+                        Some(c) => {
+                            let cell = cells[*c];
+                            match cell.parse::<f64>() {
+                                Ok(x) if x.is_finite() && x > 0.0 => Some(x),
+                                _ => return Err(err(lineno, format!("column {} (rho_ip_kgm): '{cell}' is not a number > 0", c + 1))),
+                            }
+                        }
+                        None => None,
+                    };
+                    stations.push(Station { r: v[0], area: v[1], i1: v[2], i2: v[3], k: v[4], twist: v[5].to_radians(), e: v[6], g: v[7], rho: v[8], rho_ip });
                 }
             }
         }
         if header.is_none() {
             return Err(SolverError::Blade(format!("{name}: no header line")));
         }
-        let t = BladeTable { stations };
+        let t = BladeTable { stations, notes: Vec::new() };
         t.check(name)?;
         Ok(t)
     }
 
-    fn check(&self, name: &str) -> Result<(), SolverError> {
+    pub(crate) fn check(&self, name: &str) -> Result<(), SolverError> {
         if self.stations.len() < 2 {
             return Err(SolverError::Blade(format!("{name}: {} station(s); at least two are needed", self.stations.len())));
         }
@@ -160,6 +177,9 @@ impl BladeTable {
         for s in &self.stations {
             if !(s.i1 > 0.0 && s.i2 > 0.0 && s.k > 0.0) {
                 return Err(SolverError::Blade(format!("{name}: station r = {}: i1, i2 and k must be > 0", s.r)));
+            }
+            if s.rho_ip.is_some() != self.stations[0].rho_ip.is_some() {
+                return Err(SolverError::Blade(format!("{name}: station r = {}: rho_ip must be given at every station or at none", s.r)));
             }
         }
         Ok(())
@@ -178,7 +198,25 @@ impl BladeTable {
         let t = ((r - a.r) / (b.r - a.r)).clamp(0.0, 1.0);
         let l = |x: f64, y: f64| x + t * (y - x);
         let (area, i1, i2, k, e, g, rho) = (l(a.area, b.area), l(a.i1, b.i1), l(a.i2, b.i2), l(a.k, b.k), l(a.e, b.e), l(a.g, b.g), l(a.rho, b.rho));
-        Section { mu: rho * area, ea: e * area, ei1: e * i1, ei2: e * i2, gk: g * k, twist: l(a.twist, b.twist), rho_ip: rho * (i1 + i2) }
+        let rho_ip = match (a.rho_ip, b.rho_ip) {
+            (Some(x), Some(y)) => l(x, y),
+            _ => rho * (i1 + i2),
+        };
+        Section { mu: rho * area, ea: e * area, ei1: e * i1, ei2: e * i2, gk: g * k, twist: l(a.twist, b.twist), rho_ip }
+    }
+
+    /// ∫ μ, ∫ μ r and ∫ μ r² dr (about the root) by the trapezoid rule over the stations.
+    pub fn trapezoid_moments(&self) -> [f64; 3] {
+        let mut m = [0.0; 3];
+        for w in self.stations.windows(2) {
+            let (a, b) = (&w[0], &w[1]);
+            let (fa, fb) = (a.rho * a.area, b.rho * b.area);
+            let h = 0.5 * (b.r - a.r);
+            m[0] += h * (fa + fb);
+            m[1] += h * (fa * a.r + fb * b.r);
+            m[2] += h * (fa * a.r * a.r + fb * b.r * b.r);
+        }
+        m
     }
 }
 

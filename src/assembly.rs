@@ -27,8 +27,14 @@ pub enum Partner {
 /// One scalar constraint row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Row {
-    /// Component k of x̄(a) − x̄(b) (Eq. 16); without b, x̄(a) minus the hub point (the origin).
+    /// Component k of x̄(a) − x̄(b) (Eq. 16); without b, x̄(a) minus the origin.
     Position { a: End, b: Option<End>, k: usize },
+    /// Component k of x̄(a) − arm R*(a) e3: the blade root on a rigid, massless hub arm of length
+    /// `arm` from the hinge at the origin, along the root node's own axis (R* = R exp(φ̃) as in the
+    /// rotation rows). With the rotation rows holding R* e1 along x̄1, the root sits at
+    /// R_x(ψ)·(0, 0, arm); arm = 0 is `Position` without b. The multipliers are the force the blade
+    /// exerts on the hub; their φ gradient carries the moment of that force about the hinge.
+    RootOnHub { a: End, k: usize, arm: f64 },
     /// (R_a* n_a)ᵀ m = 0 (Eqs. 18-19), with R* = R exp(φ̃) at the node (Eq. 17 taken exactly).
     Orientation { a: End, na: Vector3<f64>, b: Partner },
 }
@@ -48,7 +54,7 @@ pub struct RowEval {
 impl Row {
     /// True for rows whose multiplier is a force (the others are moments).
     pub fn is_position(&self) -> bool {
-        matches!(self, Row::Position { .. })
+        matches!(self, Row::Position { .. } | Row::RootOnHub { .. })
     }
 }
 
@@ -139,6 +145,17 @@ impl Model {
                 };
                 RowEval { value, grads: [(Some(*a), ga), gb] }
             }
+            Row::RootOnHub { a, k, arm } => {
+                // δ(R exp(φ̃) e3) ≈ R (δφ × n*) as for the rotation rows, so ∂/∂φ of −arm (R n*)_k
+                // is arm (R [n*]×)_k.
+                let (n, rn) = self.node_vector(*a, &Vector3::z(), frames, z);
+                let value = self.node_position(*a, frames, z)[*k] - arm * rn[*k];
+                let ra = frames[a.body].r;
+                let cross = nalgebra::Matrix3::new(0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0);
+                let rc = ra * cross;
+                let ga = [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], arm * rc[(*k, 0)], arm * rc[(*k, 1)], arm * rc[(*k, 2)]];
+                RowEval { value, grads: [(Some(*a), ga), (None, [0.0; 6])] }
+            }
             Row::Orientation { a, na, b } => {
                 // Gradients with the spatial spin of the rotated vectors, δ(R exp(φ̃) n) ≈ R (δφ × n*),
                 // exact at φ = 0 and within O(|φ|) otherwise (Newton then converges linearly, fast).
@@ -159,9 +176,17 @@ impl Model {
         }
     }
 
-    /// Moment on the hub of the multiplier λ of an orientation row against the hub: λ (R* n × m).
+    /// Moment on the hub about the root point of the multiplier λ of a row against the hub: λ (R* n × m)
+    /// for a rotation row; for a root row (force λ e_k on the hub at the root), the moment of the
+    /// hub arm's reaction, −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
     pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
         match &self.rows[i] {
+            Row::RootOnHub { a, k, arm } => {
+                let e3 = self.node_vector(*a, &Vector3::z(), frames, z).1;
+                let mut ek = Vector3::zeros();
+                ek[*k] = 1.0;
+                e3.cross(&ek) * (-arm * lambda)
+            }
             Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
                 let va = self.node_vector(*a, na, frames, z).1;
                 va.cross(&self.partner_vector(b, frames, z, psi)) * lambda

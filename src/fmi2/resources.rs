@@ -42,12 +42,29 @@ fn percent_decode(s: &str) -> Option<String> {
     String::from_utf8(out).ok()
 }
 
-/// `blade_file` as a blade source: empty = the built-in paper blade; an absolute path; or a path relative
-/// to the resources directory, then to the current directory.
+/// The blade files shipped in the FMU's resources that a short name selects.
+pub const BLADE_ALIASES: [(&str, &str); 1] = [("nrel5mw", "nrel5mw/NRELOffshrBsline5MW_BeamDyn.dat")];
+
+/// `blade_file` as a blade source: empty = the built-in paper blade; a name of [`BLADE_ALIASES`];
+/// otherwise one path or several joined by ';', each absolute, or relative to the resources
+/// directory, then to the current directory.
 pub fn resolve_blade(file: &str, resources: Option<&Path>) -> Result<BladeSource, SolverError> {
+    let file = file.trim();
     if file.is_empty() {
         return Ok(BladeSource::Paper);
     }
+    let file = BLADE_ALIASES.iter().find(|(a, _)| *a == file).map_or(file, |(_, p)| p);
+    let mut paths = Vec::new();
+    for part in file.split(';').map(str::trim) {
+        if part.is_empty() {
+            return Err(SolverError::param("blade_file", format!("'{file}': an empty path between ';'")));
+        }
+        paths.push(resolve_one(part, resources)?);
+    }
+    Ok(if paths.len() == 1 { BladeSource::File(paths.remove(0)) } else { BladeSource::Files(paths) })
+}
+
+fn resolve_one(file: &str, resources: Option<&Path>) -> Result<PathBuf, SolverError> {
     let given = Path::new(file);
     let candidates: Vec<PathBuf> = if given.is_absolute() {
         vec![given.to_path_buf()]
@@ -55,7 +72,7 @@ pub fn resolve_blade(file: &str, resources: Option<&Path>) -> Result<BladeSource
         resources.map(|r| r.join(given)).into_iter().chain(std::env::current_dir().ok().map(|d| d.join(given))).collect()
     };
     match candidates.iter().find(|p| p.is_file()) {
-        Some(p) => Ok(BladeSource::File(p.clone())),
+        Some(p) => Ok(p.clone()),
         None => {
             let looked: Vec<_> = candidates.iter().map(|p| p.display().to_string()).collect();
             Err(SolverError::param("blade_file", format!("'{file}' not found (looked for {})", looked.join(", "))))
@@ -94,6 +111,15 @@ mod tests {
         let e = resolve_blade("nope.csv", Some(&res)).unwrap_err().to_string();
         assert!(e.contains("blade_file") && e.contains("nope.csv") && e.contains("not found"), "{e}");
         assert!(resolve_blade("/no/such/blade.csv", None).is_err());
+        let nrel = res.join("nrel5mw/NRELOffshrBsline5MW_BeamDyn.dat");
+        assert_eq!(resolve_blade("nrel5mw", Some(&res)).unwrap(), BladeSource::File(nrel.clone()));
+        let ed = res.join("nrel5mw/NRELOffshrBsline5MW_Blade.dat");
+        assert_eq!(
+            resolve_blade("nrel5mw/NRELOffshrBsline5MW_Blade.dat ; nrel5mw/NRELOffshrBsline5MW_BeamDyn.dat", Some(&res)).unwrap(),
+            BladeSource::Files(vec![ed, nrel])
+        );
+        let e = resolve_blade("paper_blade.csv;", Some(&res)).unwrap_err().to_string();
+        assert!(e.contains("empty path"), "{e}");
     }
 
     #[test]

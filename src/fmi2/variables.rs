@@ -320,7 +320,7 @@ const NONE: Option<&str> = None;
 #[rustfmt::skip]
 pub static VARIABLES: &[Variable] = &[
     // ---- parameters (fixed) ----
-    var("blade_file", 0, NONE, Range::ANY, "Blade table file (flexblade CSV format). Empty: the built-in paper blade of Section 5. Otherwise an absolute path, or a path relative to the FMU's resources directory, then to the current directory", string!(blade_file)),
+    var("blade_file", 0, NONE, Range::ANY, "Blade file(s). Empty: the built-in paper blade of Section 5. 'nrel5mw': the NREL 5-MW blade as BeamDyn describes it (shipped in resources/nrel5mw). Otherwise a path, or several joined by ';' (OpenFAST files of one blade), each absolute or relative to the FMU's resources directory, then to the current directory. Formats, detected by content: the flexblade CSV, an ElastoDyn blade file, a BeamDyn blade or primary file", string!(blade_file)),
     var("root_joint", 1, NONE, Range::closed(1.0, 3.0), "Root joint: 1 hinge about the fixed x1 axis (Section 5), 2 clamped, 3 hinge with prescribed rotor speed (input rotor_speed_in)", Binding::Integer { get: |p| p.cfg.root_joint as i64, set: |p, v| if let Ok(j) = RootJoint::from_code(v) { p.cfg.root_joint = j } }),
     var("substructures", 2, NONE, Range::at_least(1.0), "Number of substructures along the blade, each with its own moving frame", int!(cfg.substructures)),
     var("elements", 3, NONE, Range::at_least(1.0), "Beam elements per substructure", int!(cfg.elements)),
@@ -403,6 +403,8 @@ pub static VARIABLES: &[Variable] = &[
     var("mode_cutoff", 76, RADS, Range::at_least(0.0), "Keep the fixed-interface modes below this circular frequency instead of a count (Eq. 26); 0 = off. Setting it together with modes is an error", real!(cfg.mode_cutoff)),
     var("reduction_per_substructure", 77, NONE, Range::ANY, "Model per substructure, inner to outer, e.g. 'ff,full,fr' (full, ff = fixed-fixed, fr = fixed-free); overrides reduction when set", string!(cfg.reduction_per_substructure)),
     var("skip_torsion_modes", 78, NONE, Range::ANY, "Leave torsion-dominated fixed-interface modes out of the mode set (the paper's mode set had no torsional inertia)", boolean!(cfg.skip_torsion_modes)),
+    var("hub_radius", 79, M, Range::at_least(0.0), "Distance of the blade root from the rotation axis (a rigid, massless hub); enters the centrifugal terms and Kg. load_radius stays measured from the blade root", real!(cfg.hub_radius)),
+    var("blade_length", 80, M, Range::at_least(0.0), "Blade length for OpenFAST blade files given without a BeamDyn primary file; 0 = from the files", real!(cfg.blade_length)),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

@@ -52,8 +52,12 @@ impl Reduction {
 pub enum BladeSource {
     /// The built-in default blade of Section 5 (`resources/paper_blade.csv`).
     Paper,
-    /// A blade table file on disk (the project's CSV format).
+    /// A blade file on disk: the project's CSV, or an OpenFAST ElastoDyn blade, BeamDyn blade or
+    /// BeamDyn primary file (detected by content, see `beam::openfast`).
     File(std::path::PathBuf),
+    /// Several OpenFAST files that together describe one blade (e.g. an ElastoDyn blade file and a
+    /// BeamDyn primary file), see `beam::openfast`.
+    Files(Vec<std::path::PathBuf>),
     /// A table given as text, with a name used in error messages.
     Text { name: String, text: String },
     /// A uniform test blade.
@@ -116,6 +120,14 @@ pub struct SceneConfig {
     pub skip_torsion_modes: bool,
     /// Initial rotor azimuth about x̄1, rad. (default: 0)
     pub azimuth0: f64,
+    /// Distance of the blade root from the rotation axis, m, ≥ 0: the root sits at R(ψ)·(0, 0,
+    /// hub_radius) on a rigid, massless hub whose centre is the hinge at the origin. It enters the
+    /// frame origins (hence the centrifugal inertia terms) and Kg; `load_radius` stays measured
+    /// from the blade root. (default: 0)
+    pub hub_radius: f64,
+    /// Blade length for OpenFAST blade files given without a BeamDyn primary file, m; 0 = from the
+    /// files. (default: 0)
+    pub blade_length: f64,
 }
 
 impl Default for SceneConfig {
@@ -146,6 +158,8 @@ impl Default for SceneConfig {
             mode_cutoff: 0.0,
             modes_omega: None,
             skip_torsion_modes: false,
+            hub_radius: 0.0,
+            blade_length: 0.0,
         }
     }
 }
@@ -224,6 +238,14 @@ impl SceneConfig {
         self.mode_selections()?;
         finite("rotor_speed0", self.rotor_speed0)?;
         finite("azimuth0", self.azimuth0)?;
+        finite("hub_radius", self.hub_radius)?;
+        if self.hub_radius < 0.0 {
+            return Err(SolverError::param("hub_radius", format!("{} must be >= 0 m", self.hub_radius)));
+        }
+        finite("blade_length", self.blade_length)?;
+        if self.blade_length < 0.0 {
+            return Err(SolverError::param("blade_length", format!("{} must be >= 0 m (0 = from the files)", self.blade_length)));
+        }
         Ok(())
     }
 }

@@ -28,12 +28,15 @@ pub struct Scene {
     messages: Vec<String>,
 }
 
-/// Reads the blade table a configuration names.
-pub fn load_blade(src: &BladeSource) -> Result<BladeTable, SolverError> {
+/// Reads the blade table a configuration names; `blade_length` (m, 0 = from the files) places the
+/// stations of OpenFAST blade files given without a BeamDyn primary file.
+pub fn load_blade(src: &BladeSource, blade_length: f64) -> Result<BladeTable, SolverError> {
+    let length = (blade_length > 0.0).then_some(blade_length);
     match src {
         BladeSource::Paper => Ok(BladeTable::paper()),
-        BladeSource::File(p) => BladeTable::from_file(p),
-        BladeSource::Text { name, text } => BladeTable::parse(text, name),
+        BladeSource::File(p) => crate::beam::openfast::read_files(std::slice::from_ref(p), length),
+        BladeSource::Files(p) => crate::beam::openfast::read_files(p, length),
+        BladeSource::Text { name, text } => crate::beam::openfast::parse_texts(&[(name.as_str(), text.as_str())], length),
         BladeSource::Uniform(u) => BladeTable::uniform(u),
     }
 }
@@ -42,7 +45,7 @@ impl Scene {
     /// Builds the model and its initial state; every parameter is checked first.
     pub fn new(cfg: &SceneConfig) -> Result<Scene, SolverError> {
         cfg.validate()?;
-        let table = load_blade(&cfg.blade)?;
+        let table = load_blade(&cfg.blade, cfg.blade_length)?;
         let length = table.length();
         if !(0.0..=length).contains(&cfg.load_radius) {
             return Err(SolverError::param("load_radius", format!("{} m is off the blade [0, {length}] m", cfg.load_radius)));
@@ -51,7 +54,7 @@ impl Scene {
         let ls = length / nb as f64;
         let le = ls / ne as f64;
         let damping = 2.0 * cfg.damping_ratio / cfg.damping_omega;
-        let hub = 0.0;
+        let hub = cfg.hub_radius;
         // Build outer to inner, so that each substructure knows the centrifugal pull of the blade outboard.
         let mut bodies = Vec::with_capacity(nb);
         let mut q_out = 0.0;
@@ -87,7 +90,7 @@ impl Scene {
         }
 
         let root = End { body: 0, at_b: false };
-        let mut rows: Vec<Row> = (0..3).map(|k| Row::Position { a: root, b: None, k }).collect();
+        let mut rows: Vec<Row> = (0..3).map(|k| Row::RootOnHub { a: root, k, arm: hub }).collect();
         let (e1, e2, e3) = (Vector3::x(), Vector3::y(), Vector3::z());
         rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e2) });
         rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e3) });
@@ -130,7 +133,7 @@ impl Scene {
             .bodies
             .iter()
             .map(|b| {
-                let xc = r * Vector3::new(0.0, 0.0, b.root_radius);
+                let xc = r * Vector3::new(0.0, 0.0, hub + b.root_radius);
                 Frame { xc, vc: w.cross(&xc), ac: w.cross(&w.cross(&xc)), r, omega: w, alpha: Vector3::zeros() }
             })
             .collect();
@@ -158,7 +161,10 @@ impl Scene {
         };
         let mut sys = System::new(model, settings, load_point, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
-        messages.insert(0, format!("flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg", mass));
+        messages.insert(0, format!("flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg, hub radius {hub} m", mass));
+        for (k, note) in table.notes.iter().enumerate() {
+            messages.insert(1 + k, format!("blade: {note}"));
+        }
         Ok(Scene { cfg: cfg.clone(), sys, state, table, messages })
     }
 
@@ -343,7 +349,10 @@ impl Scene {
         let mut moment = Vector3::zeros();
         for (i, row) in m.rows.iter().enumerate() {
             match row {
-                Row::Position { b: None, k, .. } => force[*k] = s.lam[i],
+                Row::RootOnHub { k, .. } => {
+                    force[*k] = s.lam[i];
+                    moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi);
+                }
                 Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi),
                 _ => {}
             }

@@ -29,12 +29,16 @@ pub enum Partner {
 pub enum Row {
     /// Component k of x̄(a) − x̄(b) (Eq. 16); without b, x̄(a) minus the origin.
     Position { a: End, b: Option<End>, k: usize },
-    /// Component k of x̄(a) − arm R*(a) e3: the blade root on a rigid, massless hub arm of length
-    /// `arm` from the hinge at the origin, along the root node's own axis (R* = R exp(φ̃) as in the
-    /// rotation rows). With the rotation rows holding R* e1 along x̄1, the root sits at
-    /// R_x(ψ)·(0, 0, arm); arm = 0 is `Position` without b. The multipliers are the force the blade
-    /// exerts on the hub; their φ gradient carries the moment of that force about the hinge.
-    RootOnHub { a: End, k: usize, arm: f64 },
+    /// The blade root on a rigid, massless hub arm of length `arm` from the hub centre at the origin.
+    /// On the hinge (`spinning` false) the hub turns with the root node: component k of
+    /// x̄(a) − arm R*(a) e3, along the root node's own axis (R* = R exp(φ̃) as in the rotation rows;
+    /// with R* e1 held along x̄1 the root sits at R_x(θ)·(0, 0, arm) for the root's angle θ), and the
+    /// φ gradient carries the moment of the multipliers about the hinge. With the hub angle ψ
+    /// prescribed (`spinning`, root joints 2 and 3) the hub point is known: x̄(a) − arm (0, −sin ψ,
+    /// cos ψ), rheonomic like `Partner::SpinningHub` (the R* e3 form there couples the prescribed
+    /// rotation into the position rows and lets the multipliers grow). arm = 0 is `Position`
+    /// without b. The multipliers are the force the blade exerts on the hub.
+    RootOnHub { a: End, k: usize, arm: f64, spinning: bool },
     /// (R_a* n_a)ᵀ m = 0 (Eqs. 18-19), with R* = R exp(φ̃) at the node (Eq. 17 taken exactly).
     Orientation { a: End, na: Vector3<f64>, b: Partner },
 }
@@ -145,7 +149,13 @@ impl Model {
                 };
                 RowEval { value, grads: [(Some(*a), ga), gb] }
             }
-            Row::RootOnHub { a, k, arm } => {
+            Row::RootOnHub { a, k, arm, spinning: true } => {
+                let hub = Vector3::new(0.0, -psi.sin(), psi.cos()) * *arm;
+                let value = self.node_position(*a, frames, z)[*k] - hub[*k];
+                let ra = frames[a.body].r;
+                RowEval { value, grads: [(Some(*a), [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], 0.0, 0.0, 0.0]), (None, [0.0; 6])] }
+            }
+            Row::RootOnHub { a, k, arm, spinning: false } => {
                 // δ(R exp(φ̃) e3) ≈ R (δφ × n*) as for the rotation rows, so ∂/∂φ of −arm (R n*)_k
                 // is arm (R [n*]×)_k.
                 let (n, rn) = self.node_vector(*a, &Vector3::z(), frames, z);
@@ -177,11 +187,11 @@ impl Model {
     }
 
     /// Moment on the hub about the root point of the multiplier λ of a row against the hub: λ (R* n × m)
-    /// for a rotation row; for a root row (force λ e_k on the hub at the root), the moment of the
-    /// hub arm's reaction, −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
+    /// for a rotation row; for a hinge root row (force λ e_k on the hub at the root, its φ gradient a
+    /// moment on the blade), −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
     pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
         match &self.rows[i] {
-            Row::RootOnHub { a, k, arm } => {
+            Row::RootOnHub { a, k, arm, spinning: false } => {
                 let e3 = self.node_vector(*a, &Vector3::z(), frames, z).1;
                 let mut ek = Vector3::zeros();
                 ek[*k] = 1.0;

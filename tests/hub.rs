@@ -96,16 +96,15 @@ fn flap_frequency_rises_with_the_hub_as_southwell_with_offset() {
 /// Clamped and not rotating, the blade cannot tell where the hub is: the motion relative to the root,
 /// the root force and the root moment are the same with and without the hub.
 ///
-/// Exactly so (to the Newton tolerance) without frame updates. With them (the default), the
-/// re-expression of the state after an update is first order in the frame's rotation (u' = u − u_A −
-/// Δθ × s, φ' = φ − Δθ, see `dynamics::update_frame`), so the root node's R exp(φ̃) e3, which the hub
-/// arm now multiplies, moves by O(φ Δθ) at each update and Newton re-solves from a slightly different
-/// point: 1e-5 of the root loads here, bounded at 1e-3.
+/// Exactly so without frame updates. With them (the default) the frames follow the vibrating chord,
+/// and Kg takes Ω² = ω1² + ω2² from the frame's angular velocity (README, "Geometric stiffness"),
+/// as if that were a rotation about the hub axis: the hub radius then enters Kg with the frame's
+/// vibration-induced ω², a second-order effect, 3e-5 of the root loads here, bounded at 1e-4.
 #[test]
 fn clamped_non_rotating_blade_is_unchanged_by_the_hub() {
     let h = 4.0;
     let inputs = Inputs { f_ext: [2e4, -1e4, 5e3], root_torque: 0.0, rotor_speed_in: 0.0 };
-    for (update_frames, tol) in [(false, 1e-9), (true, 1e-3)] {
+    for (update_frames, tol) in [(false, 1e-9), (true, 1e-4)] {
         let run = |hub: f64| {
             let mut cfg = scene(hub, RootJoint::Clamped).config().clone();
             cfg.update_frames = update_frames;
@@ -130,6 +129,13 @@ fn clamped_non_rotating_blade_is_unchanged_by_the_hub() {
     }
 }
 
+/// A prescribed spin at constant Ω from t = 0: once the axial transient of the initially unstretched
+/// blade has died out, the root force is m Ω² r_cm along the blade.
+///
+/// Frames are updated when a gap exceeds 1 mm: with updates at every step, the hub's centripetal
+/// acceleration of the inner frame (Ω² h = 20 m/s² here) feeds the frame-update instability of the
+/// README's open point and the multipliers grow after about 1.5 s at α = 0.08 (stable at α = 0.15).
+/// The force is averaged over the last 10 steps, over the alternating multiplier mode (±0.4 %).
 #[test]
 fn steady_spin_root_force_is_m_omega2_rcm() {
     let b = blade();
@@ -138,24 +144,32 @@ fn steady_spin_root_force_is_m_omega2_rcm() {
     for h in [0.0, 5.0] {
         let mut cfg = scene(h, RootJoint::PrescribedSpeed).config().clone();
         cfg.rotor_speed0 = om;
+        cfg.frame_update_tol = 1e-3;
         let mut s = Scene::new(&cfg).unwrap();
         let inputs = Inputs { rotor_speed_in: om, ..Inputs::default() };
         s.set_initial_inputs(&inputs).unwrap();
-        for _ in 0..150 {
+        let (mut along, mut across, mut n) = (0.0, 0.0f64, 0.0);
+        for step in 0..150 {
             s.advance(0.02, &inputs).unwrap();
+            if step >= 140 {
+                let o = s.outputs();
+                let psi = o.rotor_azimuth;
+                let axis = [0.0, -psi.sin(), psi.cos()];
+                let f = o.root_force;
+                let a: f64 = (0..3).map(|k| f[k] * axis[k]).sum();
+                along += a;
+                across = across.max(((0..3).map(|k| (f[k] - a * axis[k]).powi(2)).sum::<f64>()).sqrt());
+                n += 1.0;
+            }
         }
-        let o = s.outputs();
+        along /= n;
         let want = m * om * om * (h + 0.5 * L);
-        let psi = o.rotor_azimuth;
-        let axis = [0.0, -psi.sin(), psi.cos()];
-        let f = o.root_force;
-        let along: f64 = (0..3).map(|k| f[k] * axis[k]).sum();
-        let across = ((0..3).map(|k| (f[k] - along * axis[k]).powi(2)).sum::<f64>()).sqrt();
-        eprintln!("h = {h} m: root force along the blade {along:.3} N, m Ω² r_cm = {want:.3} N ({:+.2e}), across {across:.3e} N, azimuth {psi:.4} rad", (along - want) / want);
+        let psi = s.outputs().rotor_azimuth;
+        eprintln!("h = {h} m: root force along the blade {along:.3} N, m Ω² r_cm = {want:.3} N ({:+.2e}), across up to {across:.3e} N, azimuth {psi:.4} rad", (along - want) / want);
         // The blade's centrifugal stretch, μΩ²L²/(2EA)·L ≈ 1e-5 L here, is well inside the tolerance.
         assert!(((along - want) / want).abs() < 1e-3, "h = {h}: {along} N against {want} N");
         // Across the blade: the edgewise vibration that the Coriolis force of the initial centrifugal
-        // stretch starts (undamped but for Newmark's α); 2e-3 of the radial force here.
+        // stretch starts (undamped but for Newmark's α).
         assert!(across < 1e-2 * want, "h = {h}: {across} N across the blade");
         assert!((psi - om * 3.0).abs() < 1e-9, "azimuth {psi}");
     }

@@ -90,7 +90,8 @@ impl Scene {
         }
 
         let root = End { body: 0, at_b: false };
-        let mut rows: Vec<Row> = (0..3).map(|k| Row::RootOnHub { a: root, k, arm: hub }).collect();
+        let spinning = cfg.root_joint != RootJoint::Hinge;
+        let mut rows: Vec<Row> = (0..3).map(|k| Row::RootOnHub { a: root, k, arm: hub, spinning }).collect();
         let (e1, e2, e3) = (Vector3::x(), Vector3::y(), Vector3::z());
         rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e2) });
         rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e3) });

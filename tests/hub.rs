@@ -201,3 +201,33 @@ fn hinge_with_hub_conserves_the_angular_impulse() {
     // The hub moves the blade out: J grows from 33 333 to 72 333 kg m².
     assert!(speeds[1] < 0.5 * speeds[0]);
 }
+
+/// On the hinge the hub turns with the blade, and the hub arm carries the moment of the root force
+/// about the hinge; `root.M` is still the moment at the blade root. A flapwise force (along x̄1, the
+/// hinge axis) does not turn the hinge, so the hinged blade must report the clamped blade's root
+/// loads (the clamped root's hub point is fixed, a different constraint form).
+#[test]
+fn hinge_root_moment_is_taken_at_the_blade_root() {
+    let h = 4.0;
+    let inputs = Inputs { f_ext: [3e4, 0.0, 0.0], root_torque: 0.0, rotor_speed_in: 0.0 };
+    let run = |joint: RootJoint| {
+        let mut cfg = scene(h, joint).config().clone();
+        cfg.update_frames = false;
+        let mut s = Scene::new(&cfg).unwrap();
+        s.set_initial_inputs(&inputs).unwrap();
+        for _ in 0..25 {
+            s.advance(0.02, &inputs).unwrap();
+        }
+        s.outputs()
+    };
+    let (c, g) = (run(RootJoint::Clamped), run(RootJoint::Hinge));
+    eprintln!("clamped F {:?} M {:?}; hinge F {:?} M {:?}", c.root_force, c.root_moment, g.root_force, g.root_moment);
+    let ms = c.root_moment.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let fs = c.root_force.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for k in 0..3 {
+        assert!((c.root_moment[k] - g.root_moment[k]).abs() <= 1e-8 * ms, "M{}: {} against {}", k + 1, g.root_moment[k], c.root_moment[k]);
+        assert!((c.root_force[k] - g.root_force[k]).abs() <= 1e-8 * fs, "F{}: {} against {}", k + 1, g.root_force[k], c.root_force[k]);
+    }
+    // Without the arm's term the hinge's M2 would be off by h F1, which the tolerance would see.
+    assert!(h * c.root_force[0].abs() > 1e-3 * c.root_moment[1].abs() && c.root_moment[1].abs() > 1e3);
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{c8b2048a-f4de-6475-5350-8527bd1b5312}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{a342478f-e2ff-3618-aa44-5bc564acb1d3}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -41,7 +41,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="30.0" stepSize="0.02"/>
   <ModelVariables>
-    <ScalarVariable name="blade_file" valueReference="0" description="Blade table file (flexblade CSV format). Empty: the built-in paper blade of Section 5. Otherwise an absolute path, or a path relative to the FMU&apos;s resources directory, then to the current directory" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="blade_file" valueReference="0" description="Blade file(s). Empty: the built-in paper blade of Section 5. &apos;nrel5mw&apos;: the NREL 5-MW blade as BeamDyn describes it (shipped in resources/nrel5mw). Otherwise a path, or several joined by &apos;;&apos; (OpenFAST files of one blade), each absolute or relative to the FMU&apos;s resources directory, then to the current directory. Formats, detected by content: the flexblade CSV, an ElastoDyn blade file, a BeamDyn blade or primary file" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="root_joint" valueReference="1" description="Root joint: 1 hinge about the fixed x1 axis (Section 5), 2 clamped, 3 hinge with prescribed rotor speed (input rotor_speed_in)" causality="parameter" variability="fixed" initial="exact">
@@ -277,6 +277,12 @@
     </ScalarVariable>
     <ScalarVariable name="skip_torsion_modes" valueReference="78" description="Leave torsion-dominated fixed-interface modes out of the mode set (the paper&apos;s mode set had no torsional inertia)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub_radius" valueReference="79" description="Distance of the blade root from the rotation axis (a rigid, massless hub); enters the centrifugal terms and Kg. load_radius stays measured from the blade root" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="blade_length" valueReference="80" description="Blade length for OpenFAST blade files given without a BeamDyn primary file; 0 = from the files" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -300,8 +300,11 @@ after the solver's retries returns fmi2Error, logged under <code>logStatusError<
 its state from before the step (state <code>stepFailed</code>: Get*, FMU state functions, Terminate, Reset).
 The FMU state can be got, set and serialized.</p>
 <p><code>blade_file</code>: empty selects the built-in Section 5 blade (also shipped as
-<code>resources/paper_blade.csv</code>); a relative path is looked up in the FMU's <code>resources/</code>
-directory, then in the current directory.</p>
+<code>resources/paper_blade.csv</code>); <code>nrel5mw</code> the NREL 5-MW blade from its BeamDyn files in
+<code>resources/nrel5mw/</code> (with their Apache-2.0 NOTICE); otherwise a path, or several joined by
+<code>;</code> (the OpenFAST ElastoDyn/BeamDyn files of one blade, detected by content), each looked up as
+given, in the FMU's <code>resources/</code> directory, then in the current directory.
+<code>hub_radius</code> places the blade root on a rigid hub of that radius.</p>
 <h2>Variables</h2>
 <table>
 <tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>default</th><th>range</th><th>meaning</th></tr>

@@ -262,6 +262,16 @@ mod tests {
     }
 
     #[test]
+    fn torsional_inertia_column_is_optional() {
+        let h = H.trim_end().to_string() + ",rho_ip_kgm\n";
+        let t = BladeTable::parse(&format!("{h}0,1,1,1,1,0,1,1,2,4\n2,1,1,1,1,0,1,1,2,8\n"), "x").unwrap();
+        assert_eq!(t.section_at(1.0).rho_ip, 6.0);
+        // Without the column: rho (I1 + I2).
+        assert_eq!(BladeTable::parse(&format!("{H}0,1,1,1,1,0,1,1,2\n2,1,1,1,1,0,1,1,2\n"), "x").unwrap().section_at(1.0).rho_ip, 4.0);
+        expect_err(&format!("{h}0,1,1,1,1,0,1,1,2,4\n2,1,1,1,1,0,1,1,2,-1\n"), "t.csv:3: column 10 (rho_ip_kgm): '-1' is not a number > 0");
+    }
+
+    #[test]
     fn interpolation_is_linear_between_stations() {
         let t = BladeTable::paper();
         let (a, b) = (&t.stations[0], &t.stations[1]);

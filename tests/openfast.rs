@@ -224,6 +224,10 @@ fn formats_are_detected_by_content() {
     assert_eq!(openfast::detect(&text(&primary())), Kind::BeamDynPrimary);
     assert_eq!(openfast::detect(&text(&res("NRELOffshrBsline5MW_BeamDyn_Blade.dat"))), Kind::BeamDynBlade);
     assert_eq!(openfast::detect(flexblade::beam::table::PAPER_BLADE_CSV), Kind::Csv);
+    let ed_primary = "------- ELASTODYN v1.03.* INPUT FILE -------------------------------------------\r\nNREL 5.0 MW\r\n";
+    assert_eq!(openfast::detect(ed_primary), Kind::ElastoDynPrimary);
+    let e = openfast::parse_texts(&[("ed.dat", ed_primary)], None).unwrap_err().to_string();
+    assert!(e.contains("ed.dat: an ElastoDyn primary file") && e.contains("BldFile(1)"), "{e}");
     // An ElastoDyn deck under a .csv name is still read as ElastoDyn.
     let dir = std::env::temp_dir().join(format!("flexblade-openfast-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

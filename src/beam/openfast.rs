@@ -68,6 +68,8 @@ pub enum Kind {
     ElastoDynBlade,
     BeamDynBlade,
     BeamDynPrimary,
+    /// Recognized only to say that its blade file is wanted.
+    ElastoDynPrimary,
 }
 
 /// Detects the format from the first non-blank line.
@@ -79,6 +81,7 @@ pub fn detect(text: &str) -> Kind {
         (true, true, _, true) => Kind::ElastoDynBlade,
         (true, _, true, true) => Kind::BeamDynBlade,
         (true, _, true, false) => Kind::BeamDynPrimary,
+        (true, true, false, false) => Kind::ElastoDynPrimary,
         _ => Kind::Csv,
     }
 }
@@ -404,6 +407,9 @@ impl Parsed {
                     return Err(dup("BeamDyn blade file", o));
                 }
                 self.bd = Some((name.to_string(), parse_beamdyn_blade(text, name)?));
+            }
+            Kind::ElastoDynPrimary => {
+                return Err(SolverError::Blade(format!("{name}: an ElastoDyn primary file; give the ElastoDyn blade file it names (BldFile(1)), with the BeamDyn primary file or blade_length for the length")));
             }
             Kind::BeamDynPrimary => {
                 if let Some((o, ..)) = &self.primary {

@@ -14,15 +14,17 @@ ED = "nrel5mw/NRELOffshrBsline5MW_Blade.dat"
 BD = "nrel5mw/NRELOffshrBsline5MW_BeamDyn.dat"
 
 
-def test_nrel5mw_clamped_on_its_hub(fmu_path):
+@pytest.mark.parametrize("reduction, n_dof", [(0, 132), (1, 33)])
+def test_nrel5mw_clamped_on_its_hub(fmu_path, reduction, n_dof):
     """The 5-MW blade on its 1.5 m hub (HubRad of the 5-MW ElastoDyn deck): the tip sits at the
-    published TipRad = 63 m, and a short clamped run stays finite."""
+    published TipRad = 63 m, and a short clamped run stays finite, for the full FE model and the
+    default fixed-fixed one (whose modes are computed for this blade)."""
     res = simulate_fmu(fmu_path, stop_time=0.1, output_interval=0.02,
                        start_values={"blade_file": "nrel5mw", "root_joint": 2, "hub_radius": 1.5, "scene_load": False,
-                                     "substructures": 2, "elements": 10},
+                                     "substructures": 2, "elements": 10, "reduction": reduction},
                        input=np.array([(0.0, 1e4)], dtype=[("time", np.float64), ("F_ext.x1", np.float64)]),
                        output=["n_dof", "tip.x1", "tip.x3", "root.F1"])
-    assert res["n_dof"][-1] == 132
+    assert res["n_dof"][-1] == n_dof
     assert abs(res["tip.x3"][0] - 63.0) < 1e-9
     assert np.all(np.isfinite(res["tip.x1"])) and res["tip.x1"].max() > 1e-4  # pushed along +x1
 

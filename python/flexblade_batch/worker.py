@@ -1,0 +1,107 @@
+"""What runs on a Dask worker: one case through fmpy's simulate_fmu.
+
+The FMU reaches the workers as bytes (scattered once per batch), so a worker needs no access to the
+client's file system; each worker process extracts it once per content hash. The case's FMU messages are
+captured by a logger callback: fmpy's native logger proxy forwards every instance's messages to the
+Python logger registered last in the process, so all instances register one process-wide router that
+hands each message to the log of the instance it names (cases may share a process: several threads
+per worker, or an in-process cluster).
+"""
+
+import atexit
+import ctypes
+import itertools
+import os
+import shutil
+import tempfile
+import threading
+import time
+
+_LOCK = threading.Lock()
+_EXTRACTED = {}  # fmu sha256 -> (unzipdir, model description)
+_NAMES = itertools.count()
+
+
+def _extracted(fmu_sha256, fmu_bytes):
+    from fmpy import extract, read_model_description
+    with _LOCK:
+        hit = _EXTRACTED.get(fmu_sha256)
+        if hit is None:
+            tmp = tempfile.mkdtemp(prefix="flexblade-batch-")
+            atexit.register(shutil.rmtree, tmp, True)
+            archive = os.path.join(tmp, "flexblade.fmu")
+            with open(archive, "wb") as fh:
+                fh.write(fmu_bytes)
+            unzipdir = extract(archive, unzipdir=os.path.join(tmp, "fmu"))
+            hit = (unzipdir, read_model_description(archive, validate=False))
+            _EXTRACTED[fmu_sha256] = hit
+        return hit
+
+
+class _Router:
+    def __init__(self):
+        self.logs = {}
+
+    def __call__(self, component, instance_name, status, category, message):
+        log = self.logs.get(instance_name.decode(errors="replace"))
+        if log is not None:
+            log.append((status, category.decode(errors="replace"), message.decode(errors="replace")))
+
+
+_ROUTER = _Router()
+
+
+def _callbacks():
+    from fmpy.fmi1 import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                           fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(_ROUTER)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(ctypes.byref(callbacks))
+    return callbacks
+
+
+def _message(log, exc):
+    """The FMU's own reason (its logStatusError messages) when it logged one, else the exception."""
+    errors = [m for s, c, m in log if s >= 3]  # fmi2Error, fmi2Fatal
+    if errors:
+        return " | ".join(errors)
+    return f"{type(exc).__name__}: {exc}"
+
+
+def run_case(fmu_sha256, fmu_bytes, case, params, stop_time, output_interval, outputs):
+    """Runs one case. Never raises for a failure of the case itself: returns a dict with status "ok"
+    (and the result, a structured array of time and `outputs`) or "failed" (and the message)."""
+    from fmpy import simulate_fmu
+    from fmpy.fmi2 import FMU2Slave
+
+    t0 = time.perf_counter()
+    log = []
+    name = f"{case}#{os.getpid()}.{next(_NAMES)}"
+    fmu = None
+    try:
+        unzipdir, md = _extracted(fmu_sha256, fmu_bytes)
+        with _LOCK:
+            _ROUTER.logs[name] = log
+        callbacks = _callbacks()
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                        instanceName=name)
+        fmu.instantiate(callbacks=callbacks)
+        result = simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, start_values=dict(params),
+                              stop_time=stop_time, output_interval=output_interval, output=list(outputs))
+        warnings = [m for s, c, m in log if s == 1]
+        return {"status": "ok", "result": result, "wall_time": time.perf_counter() - t0,
+                "message": " | ".join(warnings)[:2000]}
+    except Exception as exc:  # the batch goes on: the case is recorded as failed
+        return {"status": "failed", "message": _message(log, exc)[:2000], "wall_time": time.perf_counter() - t0}
+    finally:
+        if fmu is not None:
+            try:
+                fmu.freeInstance()
+            except Exception:
+                pass
+        with _LOCK:
+            _ROUTER.logs.pop(name, None)

@@ -278,7 +278,7 @@ def _run(layout, todo, key_of, data, sha, outputs, scheduler, workers, processes
 
     from .worker import run_case
 
-    with _client(scheduler, workers or os.cpu_count() or 1, processes) as client:
+    with _client(scheduler, workers or len(os.sched_getaffinity(0)) or 1, processes) as client:
         blob = client.scatter(data, broadcast=True, hash=False)
         t0 = time.perf_counter()
         futures = {}

@@ -5,6 +5,7 @@ Every batch runs as a subprocess with a timeout, so a Dask cluster that does not
 test instead of hanging it."""
 
 import csv
+import json
 import os
 import pathlib
 import shutil
@@ -226,3 +227,53 @@ def test_duplicate_case_and_cli_exit_status(fmu_path, tmp_path):
     assert p.returncode == 2
     assert "line 3" in p.stderr and "repeats line 2" in p.stderr, p.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_scheduler_address_runs_on_a_separate_cluster(fmu_path, md, tmp_path):
+    """--scheduler: a scheduler and one worker process with 2 threads started here (loopback only), the
+    worker with its own working directory: same results as serial runs, failures with the FMU's reason
+    (the messages of cases sharing a worker process reach their own case)."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "python"))
+    dask = str(pathlib.Path(sys.executable).with_name("dask"))
+    info = tmp_path / "scheduler.json"
+    procs = []
+    try:
+        with open(tmp_path / "scheduler.log", "w") as log:
+            procs.append(subprocess.Popen([dask, "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                                           "--scheduler-file", str(info)], env=env, stdout=log, stderr=log))
+        deadline = time.monotonic() + 60
+        while not info.exists():
+            assert procs[0].poll() is None, (tmp_path / "scheduler.log").read_text()
+            assert time.monotonic() < deadline, "the scheduler did not start"
+            time.sleep(0.05)
+        time.sleep(0.2)  # the file is written whole, but give it a moment
+        address = json.loads(info.read_text())["address"]
+        wdir = tmp_path / "worker"
+        wdir.mkdir()
+        with open(tmp_path / "worker.log", "w") as log:
+            procs.append(subprocess.Popen([dask, "worker", address, "--nthreads", "2", "--nworkers", "1",
+                                           "--no-dashboard"], env=env, cwd=wdir, stdout=log, stderr=log))
+        table = tmp_path / "cases.csv"
+        table.write_text(TABLE)
+        out = tmp_path / "out"
+        p = batch(table, out, fmu_path, "--scheduler", address)
+        assert p.returncode == 1, p.stdout + p.stderr
+    finally:
+        for proc in reversed(procs):
+            proc.terminate()
+            try:
+                proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+    rows = summary(out)
+    for c in read_cases(table, md):
+        if c.case in BAD:
+            assert rows[c.case]["status"] == "failed"
+            for w in BAD[c.case]:
+                assert w in rows[c.case]["message"], (c.case, rows[c.case]["message"])
+            continue
+        ref = serial(fmu_path, c.params, c.stop_time, c.output_interval or 0.02)
+        _, got = read_result(out / "cases" / f"{c.case}.csv")
+        for name in got.dtype.names:
+            assert np.array_equal(got[name], ref[name]), f"{c.case}: {name} differs from the serial run"

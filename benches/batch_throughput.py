@@ -7,9 +7,10 @@ model, output every 0.02 s) with P1 varied per case, runs in a fresh output dire
 (worker processes with one thread each). Reported per cluster, best of the rounds: cases per minute
 from the first submission to the last result stored (the cluster's start-up excluded), and with the
 start-up; then the ratio 2 workers / 1 worker. The rounds alternate 1, 2, 2, 1, ... so a slow phase of
-the (shared) machine does not favour one of them. Each run also prints the mean wall time of a case
-inside its worker and the load average before it: on a 2-core machine shared with other jobs, a load
-above about 1 means the second worker competes for a core and the ratio says little.
+the (shared) machine does not favour one of them. Each run also prints the mean wall and CPU time of
+a case inside its worker and the load average before it: on a 2-core machine shared with other jobs, a
+case's wall time well above its CPU time means its worker waited for a core, and the ratio then
+measures the machine's load rather than the batch runner.
 """
 
 import argparse
@@ -51,10 +52,12 @@ def main():
             assert rep["ok"] == a.cases, rep
             run = rep["run_seconds"]
             with open(out / "summary.csv", newline="") as fh:
-                per_case = [float(row["wall_time_s"]) for row in csv.DictReader(fh)]
+                rows = list(csv.DictReader(fh))
+            wall = sum(float(row["wall_time_s"]) for row in rows) / len(rows)
+            cpu = sum(float(row["cpu_time_s"]) for row in rows) / len(rows)
             print(f"  {workers} worker(s): {a.cases} cases in {run:.2f} s ({60 * a.cases / run:.1f} cases/min), "
-                  f"{total:.2f} s with the cluster start-up; {sum(per_case) / len(per_case):.3f} s per case in "
-                  f"the worker; load average before {load:.1f}")
+                  f"{total:.2f} s with the cluster start-up; per case in its worker {wall:.3f} s wall, {cpu:.3f} s "
+                  f"CPU; load average before {load:.1f}")
             b = best.get(workers)
             if b is None or run < b[0]:
                 best[workers] = (run, total)

@@ -100,6 +100,7 @@ def test_batch_results_equal_serial_runs(two_workers, fmu_path):
             assert np.array_equal(got[name], ref[name]), f"{c.case}: {name} differs from the serial run"
         row = rows[c.case]
         assert row["status"] == "ok", row
+        assert 0 < float(row["cpu_time_s"]) <= float(row["wall_time_s"]), row  # one thread's CPU time
         for o in DEFAULT_OUTPUTS:
             assert float(row[f"{o}.max_abs"]) == np.max(np.abs(ref[o])), (c.case, o)
             assert float(row[f"{o}.mean"]) == np.mean(ref[o]), (c.case, o)
@@ -166,7 +167,8 @@ def test_kill_and_restart_redoes_no_finished_case(fmu_path, tmp_path):
         try:
             deadline = time.monotonic() + TIMEOUT
             while not list((out / "cases").glob("k*.csv")):
-                assert p.poll() is None, f"the batch ended before it was killed:\n{(tmp_path / 'first.err').read_text()}"
+                ended = "the batch ended before it was killed:\n"
+                assert p.poll() is None, ended + (tmp_path / "first.err").read_text()
                 assert time.monotonic() < deadline, "no result file appeared"
                 time.sleep(0.005)
         finally:

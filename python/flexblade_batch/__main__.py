@@ -30,7 +30,8 @@ def main(argv=None):
                    help="LocalCluster worker processes, one thread each (default: the number of cores)")
     p.add_argument("--retry-failed", action="store_true", help="rerun the cases recorded as failed")
     p.add_argument("--output-interval", type=float, default=DEFAULT_OUTPUT_INTERVAL,
-                   help=f"output interval of cases without an output_interval cell (default {DEFAULT_OUTPUT_INTERVAL} s)")
+                   help="output interval of the cases without an output_interval cell "
+                        f"(default {DEFAULT_OUTPUT_INTERVAL} s)")
     p.add_argument("--outputs", default=",".join(DEFAULT_OUTPUTS),
                    help="comma-separated outputs recorded per case; the summary has max |.| and mean of each "
                         f"(default {','.join(DEFAULT_OUTPUTS)})")

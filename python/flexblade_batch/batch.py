@@ -146,7 +146,8 @@ def state_of(layout, case, key):
 
 
 def write_summary(layout, cases, outputs, key_of):
-    """Rebuilds summary.csv from the per-case files: case, status, message, wall time, the table's
+    """Rebuilds summary.csv from the per-case files: case, status, message, wall and CPU time of the
+    case in its worker (the CPU time of the thread that ran it), stop time, output interval, the table's
     parameter columns, and max |.| and mean of every output."""
     param_cols = []
     for c in cases:
@@ -154,7 +155,8 @@ def write_summary(layout, cases, outputs, key_of):
             if p not in param_cols:
                 param_cols.append(p)
     stat_cols = [f"{o}.{s}" for o in outputs for s in ("max_abs", "mean")]
-    columns = ["case", "status", "message", "wall_time_s", "stop_time", "output_interval", *param_cols, *stat_cols]
+    columns = ["case", "status", "message", "wall_time_s", "cpu_time_s", "stop_time", "output_interval",
+               *param_cols, *stat_cols]
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(columns)
@@ -167,6 +169,7 @@ def write_summary(layout, cases, outputs, key_of):
         stats = meta.get("stats", {})
         row = [c.case, status, meta.get("message", ""),
                repr(meta["wall_time"]) if "wall_time" in meta else "",
+               repr(meta["cpu_time"]) if "cpu_time" in meta else "",
                repr(c.stop_time), repr(c.output_interval)]
         row += [_cell(c.params.get(p, "")) for p in param_cols]
         row += [repr(stats[s]) if s in stats else "" for s in stat_cols]
@@ -305,7 +308,7 @@ def _run(layout, todo, key_of, data, sha, outputs, scheduler, workers, processes
 
 def _store(layout, case, key, r, outputs):
     meta = {"case": case.case, "key": key, "status": r["status"], "message": r.get("message", ""),
-            "wall_time": r.get("wall_time", math.nan)}
+            "wall_time": r.get("wall_time", math.nan), "cpu_time": r.get("cpu_time", math.nan)}
     if r["status"] == "ok":
         meta["stats"] = statistics(r["result"], outputs)
         _atomic_write(layout.result(case.case), result_text(meta, r["result"], outputs))

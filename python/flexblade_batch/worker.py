@@ -78,7 +78,7 @@ def run_case(fmu_sha256, fmu_bytes, case, params, stop_time, output_interval, ou
     from fmpy import simulate_fmu
     from fmpy.fmi2 import FMU2Slave
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     log = []
     name = f"{case}#{os.getpid()}.{next(_NAMES)}"
     fmu = None
@@ -94,9 +94,10 @@ def run_case(fmu_sha256, fmu_bytes, case, params, stop_time, output_interval, ou
                               stop_time=stop_time, output_interval=output_interval, output=list(outputs))
         warnings = [m for s, c, m in log if s == 1]
         return {"status": "ok", "result": result, "wall_time": time.perf_counter() - t0,
-                "message": " | ".join(warnings)[:2000]}
+                "cpu_time": time.thread_time() - c0, "message": " | ".join(warnings)[:2000]}
     except Exception as exc:  # the batch goes on: the case is recorded as failed
-        return {"status": "failed", "message": _message(log, exc)[:2000], "wall_time": time.perf_counter() - t0}
+        return {"status": "failed", "message": _message(log, exc)[:2000], "wall_time": time.perf_counter() - t0,
+                "cpu_time": time.thread_time() - c0}
     finally:
         if fmu is not None:
             try:

@@ -22,12 +22,22 @@ _EXTRACTED = {}  # fmu sha256 -> (unzipdir, model description)
 _NAMES = itertools.count()
 
 
+def _scratch():
+    """The Dask worker's local directory: Dask removes it when the worker closes and purges those of dead
+    (killed) workers when the next worker starts, so a killed batch leaves no extracted FMU behind."""
+    try:
+        from distributed import get_worker
+        return get_worker().local_directory
+    except (ImportError, ValueError):  # not in a Dask worker
+        return None
+
+
 def _extracted(fmu_sha256, fmu_bytes):
     from fmpy import extract, read_model_description
     with _LOCK:
         hit = _EXTRACTED.get(fmu_sha256)
         if hit is None:
-            tmp = tempfile.mkdtemp(prefix="flexblade-batch-")
+            tmp = tempfile.mkdtemp(prefix="flexblade-batch-", dir=_scratch())
             atexit.register(shutil.rmtree, tmp, True)
             archive = os.path.join(tmp, "flexblade.fmu")
             with open(archive, "wb") as fh:

@@ -181,14 +181,16 @@ impl Frame {
         let rel = r.transpose() * (vb - vc);
         let om_old = dr.transpose() * self.omega;
         let omega = Vector3::new(-rel[1] / len, rel[0] / len, om_old[2] + 0.5 * (a.phid[2] + b.phid[2]));
-        // Angular acceleration from node B's acceleration (Eqs. 52-54).
-        let ab = self.ac + self.r * ((al + w * w) * b.x + 2.0 * w * b.xd + b.xdd);
-        let wn = skew(&omega);
-        let rel = r.transpose() * (ab - ac) - wn * wn * Vector3::new(0.0, 0.0, len);
         let al_old = dr.transpose() * self.alpha;
-        let alpha = Vector3::new(-rel[1] / len, rel[0] / len, al_old[2] + 0.5 * (a.phidd[2] + b.phidd[2]));
         match rates {
-            FrameRates::NodeAccelerations => Frame { xc, vc, ac, r, omega, alpha },
+            FrameRates::NodeAccelerations => {
+                // Angular acceleration from node B's acceleration (Eqs. 52-54).
+                let ab = self.ac + self.r * ((al + w * w) * b.x + 2.0 * w * b.xd + b.xdd);
+                let wn = skew(&omega);
+                let rel = r.transpose() * (ab - ac) - wn * wn * Vector3::new(0.0, 0.0, len);
+                let alpha = Vector3::new(-rel[1] / len, rel[0] / len, al_old[2] + 0.5 * (a.phidd[2] + b.phidd[2]));
+                Frame { xc, vc, ac, r, omega, alpha }
+            }
             FrameRates::StepDifferences { dt } => {
                 // The prediction advanced vc and ω by a_c Δt and α Δt from the start of the step.
                 let ac = self.ac + (vc - self.vc) / dt;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{2f82e489-beea-48d1-15fb-22699a58223b}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{c5b2ce90-89e0-9ddd-30b6-05ea1c2a3785}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -280,6 +280,9 @@
     </ScalarVariable>
     <ScalarVariable name="modes_omega" valueReference="79" description="Rotor speed at which the fixed-interface modes are computed (Eq. 56 stiffness); negative (the default -1) means Omega_n, 0 the standstill modes. Unused with reduction 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="-1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tolerance" valueReference="80" description="Accuracy asked of modes = &apos;auto&apos;: relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.01" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

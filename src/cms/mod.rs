@@ -27,6 +27,39 @@ pub enum ModeSelection {
     All,
     /// The modes below a threshold circular frequency ω0 (Eq. 26), rad/s.
     Cutoff(f64),
+    /// The fewest modes whose truncation estimate (`truncation_estimates`) stays under a target.
+    Auto(AutoSpec),
+}
+
+/// What `ModeSelection::Auto` needs to know about the scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AutoSpec {
+    /// The estimate must stay at or below this: the `tolerance` parameter divided by the number of
+    /// reduced substructures, whose truncation errors add.
+    pub target: f64,
+    /// The load band ω_L, rad/s: the highest load frequency or rotor speed of the scene.
+    pub omega_load: f64,
+    /// Position s3 of the scene's point load on this substructure, m, if it lies on it.
+    pub load_s3: Option<f64>,
+}
+
+/// Every fixed-interface mode below `AUTO_CUTOFF` · ω_L is kept whatever the estimate says: a mode
+/// near the load band responds dynamically, which a static correction does not describe.
+pub const AUTO_CUTOFF: f64 = 3.0;
+
+/// What the auto selection found for one substructure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AutoReport {
+    /// The load band ω_L, rad/s.
+    pub omega_load: f64,
+    /// Modes kept because they lie below AUTO_CUTOFF · ω_L.
+    pub below_cutoff: usize,
+    /// The estimate with the chosen count (the largest over the load patterns).
+    pub estimate: f64,
+    /// The estimate with one mode fewer (None when no fewer was possible).
+    pub estimate_one_fewer: Option<f64>,
+    /// The load pattern that sets the estimate.
+    pub worst: &'static str,
 }
 
 /// What a reduction asks for.
@@ -56,6 +89,8 @@ pub struct Basis {
     pub kept: Vec<f64>,
     /// Number of interior DOF (the most modes there are).
     pub interior: usize,
+    /// Why this many modes, for `ModeSelection::Auto`.
+    pub auto: Option<AutoReport>,
 }
 
 /// Boundary DOF of a substructure with `nodes` nodes.
@@ -92,19 +127,30 @@ pub fn mode_stiffness(b: &Substructure, omega_n: f64, geometric_stiffness: bool)
     k.to_dense()
 }
 
-/// Builds the basis of an FE substructure.
-pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result<Basis, String> {
+/// The fixed-interface normal modes of an FE substructure (Eq. 26) with the Eq. 56 stiffness.
+pub struct InteriorModes {
+    pub boundary: Vec<usize>,
+    pub interior: Vec<usize>,
+    /// Circular frequencies, ascending, rad/s.
+    pub freqs: Vec<f64>,
+    /// Eigenvalues ω², the modal stiffnesses (the modes are Mee-orthonormal).
+    pub lambda: Vec<f64>,
+    /// Mode shapes on the interior DOF, one per column.
+    pub phi: Mat<f64>,
+    /// Modes eligible for keeping, ascending (all but the torsional ones with `skip_torsion`).
+    pub candidates: Vec<usize>,
+}
+
+/// Computes the fixed-interface modes of `fe`.
+pub fn interior_modes(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result<InteriorModes, String> {
     let n = fe.n;
     let nodes = n / 6;
     let boundary = boundary_dofs(spec.interface, nodes, outermost);
     let interior: Vec<usize> = (0..n).filter(|i| !boundary.contains(i)).collect();
-    let ke = fe.ke.to_dense();
     let m = fe.mass.to_dense();
-    let v = constraint_modes(&ke, &boundary, &interior);
-    // Fixed-interface normal modes (Eq. 26), Mee-orthonormal, ascending.
     let k = mode_stiffness(fe, spec.omega_n, spec.geometric_stiffness);
-    let (vals, phi) = modal::generalized_eigen(&sub(&k, &interior, &interior), &sub(&m, &interior, &interior))?;
-    let freqs: Vec<f64> = vals.iter().map(|l| l.max(0.0).sqrt()).collect();
+    let (lambda, phi) = modal::generalized_eigen(&sub(&k, &interior, &interior), &sub(&m, &interior, &interior))?;
+    let freqs: Vec<f64> = lambda.iter().map(|l| l.max(0.0).sqrt()).collect();
     let ne = interior.len();
     // Torsion modes: most of their modal mass on φ3.
     let torsional: Vec<bool> = (0..ne)
@@ -124,6 +170,108 @@ pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result
         })
         .collect();
     let candidates: Vec<usize> = (0..ne).filter(|&j| !(spec.skip_torsion && torsional[j])).collect();
+    Ok(InteriorModes { boundary, interior, freqs, lambda, phi, candidates })
+}
+
+/// The load patterns of the auto estimate, FE DOF of the substructure: the point load at `load_s3`
+/// along the frame's x1 and x2 when it lies on the substructure, and M times the rigid-body fields
+/// of the frame's motion that load the blade in bending: translations along x1 and x2 (an
+/// acceleration of the frame origin) and rotations about x1 and x2 through node A (an angular
+/// acceleration; the spin about x1 of the rotor is the edgewise one). The axial and torsional
+/// patterns (point load and translation along x3, the centrifugal field x3 e3, rotation about x3)
+/// are left out: the outputs the tolerance is about, tip x̄1 and root F1, are flapwise and on the
+/// straight reference axis the axial and torsional static responses do not move them to first order,
+/// while their static correction needs the first axial fixed-interface mode (about 400 rad/s on the
+/// outer and 1300 rad/s on the inner substructure of the paper blade), which would be demanded at every
+/// tolerance without changing the measured errors (README, "The reduced models").
+pub fn load_patterns(fe: &Substructure, load_s3: Option<f64>) -> Vec<(&'static str, Vec<f64>)> {
+    let n = fe.n;
+    let nodes = n / 6;
+    let mut out = Vec::new();
+    if let Some(s3) = load_s3 {
+        let o = fe.mesh.observer(s3);
+        for (r, name) in ["point load x1", "point load x2"].into_iter().enumerate() {
+            let mut f = vec![0.0; n];
+            for &(i, v) in &o.rows[r] {
+                f[i] += v;
+            }
+            out.push((name, f));
+        }
+    }
+    let m = fe.mass.to_dense();
+    let field = |g: &dyn Fn(f64) -> [f64; 6]| -> Vec<f64> {
+        let mut u = vec![0.0; n];
+        for k in 0..nodes {
+            let v = g(fe.mesh.node_s3(k));
+            u[6 * k..6 * k + 6].copy_from_slice(&v);
+        }
+        (0..n).map(|i| (0..n).map(|j| m[(i, j)] * u[j]).sum()).collect()
+    };
+    // Rotation about axis a through node A: u = a × (0, 0, s3), φ = a.
+    out.push(("translation x1", field(&|_| [1.0, 0.0, 0.0, 0.0, 0.0, 0.0])));
+    out.push(("translation x2", field(&|_| [0.0, 1.0, 0.0, 0.0, 0.0, 0.0])));
+    out.push(("rotation x1", field(&|s| [0.0, -s, 0.0, 1.0, 0.0, 0.0])));
+    out.push(("rotation x2", field(&|s| [s, 0.0, 0.0, 0.0, 1.0, 0.0])));
+    out
+}
+
+/// The truncation estimate of a load pattern f for every count k = 0..=candidates: the relative
+/// static-correction residual of the modes left out, in the load's own work-conjugate measure,
+///   r_k(f) = fₑᵀ (Kₑₑ⁻¹ − Σ_{j kept} φ_j φ_jᵀ / ω_j²) fₑ / fₑᵀ Kₑₑ⁻¹ fₑ = Σ_{j not kept} c_j² / ω_j² / Σ_j c_j² / ω_j²,
+/// c_j = φ_jᵀ fₑ (the squared energy norm of the residual over that of the static response, which is
+/// the relative error of the displacement conjugate to f: for a point load, of the load point's
+/// displacement along it), times the dynamic amplification 1 / |1 − (ω_L / ω_next)²| of the lowest
+/// mode left out. Kₑₑ is the Eq. 56 mode stiffness, whose inverse the complete mode set spans. With
+/// `skip_torsion` the torsional modes are never candidates and are left out of the sums.
+pub fn truncation_estimates(modes: &InteriorModes, f: &[f64], omega_load: f64) -> Vec<f64> {
+    let cand = &modes.candidates;
+    let w: Vec<f64> = cand
+        .iter()
+        .map(|&j| {
+            let c: f64 = modes.interior.iter().enumerate().map(|(r, &ie)| modes.phi[(r, j)] * f[ie]).sum();
+            c * c / modes.lambda[j]
+        })
+        .collect();
+    let total: f64 = w.iter().sum();
+    let mut out = Vec::with_capacity(cand.len() + 1);
+    for k in 0..=cand.len() {
+        if total <= 0.0 || k == cand.len() {
+            out.push(0.0);
+            continue;
+        }
+        let rest: f64 = w[k..].iter().sum();
+        let next = modes.freqs[cand[k]];
+        let amp = 1.0 / (1.0 - (omega_load / next).powi(2)).abs();
+        out.push(rest / total * amp);
+    }
+    out
+}
+
+/// The auto choice: the fewest candidates k that keep every mode below AUTO_CUTOFF · ω_L and whose
+/// largest estimate over the load patterns is at most the target.
+pub fn auto_count(fe: &Substructure, modes: &InteriorModes, auto: &AutoSpec) -> (usize, AutoReport) {
+    let patterns = load_patterns(fe, auto.load_s3);
+    let est: Vec<(&'static str, Vec<f64>)> = patterns.iter().map(|(name, f)| (*name, truncation_estimates(modes, f, auto.omega_load))).collect();
+    let nc = modes.candidates.len();
+    let worst = |k: usize| est.iter().map(|(n, e)| (*n, e[k])).fold(("none", 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    let below_cutoff = modes.candidates.iter().filter(|&&j| modes.freqs[j] < AUTO_CUTOFF * auto.omega_load).count();
+    let k = (below_cutoff..=nc).find(|&k| worst(k).1 <= auto.target).unwrap_or(nc);
+    let (name, e) = worst(k);
+    let report = AutoReport { omega_load: auto.omega_load, below_cutoff, estimate: e, estimate_one_fewer: (k > below_cutoff).then(|| worst(k - 1).1), worst: name };
+    (k, report)
+}
+
+/// Builds the basis of an FE substructure.
+pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result<Basis, String> {
+    let n = fe.n;
+    let nodes = n / 6;
+    let modes = interior_modes(fe, spec, outermost)?;
+    let ke = fe.ke.to_dense();
+    let m = fe.mass.to_dense();
+    let v = constraint_modes(&ke, &modes.boundary, &modes.interior);
+    let InteriorModes { boundary, interior, freqs, phi, candidates, .. } = &modes;
+    let ne = interior.len();
+    let mut auto = None;
     let chosen: Vec<usize> = match spec.modes {
         ModeSelection::All => candidates.clone(),
         ModeSelection::Count(c) => {
@@ -133,6 +281,11 @@ pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result
             candidates[..c].to_vec()
         }
         ModeSelection::Cutoff(w0) => candidates.iter().copied().filter(|&j| freqs[j] <= w0).collect(),
+        ModeSelection::Auto(a) => {
+            let (k, report) = auto_count(fe, &modes, &a);
+            auto = Some(report);
+            candidates[..k].to_vec()
+        }
     };
     let nb = boundary.len();
     let nr = nb + chosen.len();
@@ -149,7 +302,7 @@ pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result
         }
     }
     let projector = interface_preserving_projector(&a, &m, &joined_dofs(nodes, outermost))?;
-    Ok(Basis { a, projector, boundary, kept: chosen.iter().map(|&j| freqs[j]).collect(), interior: ne })
+    Ok(Basis { a, projector, boundary: boundary.clone(), kept: chosen.iter().map(|&j| freqs[j]).collect(), interior: ne, auto })
 }
 
 /// FE DOF of the nodes a substructure is joined at: the inboard node, and the outboard node unless

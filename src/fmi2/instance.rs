@@ -91,7 +91,7 @@ impl Instance {
             }
         }
         if let Some(tol) = tolerance {
-            self.log.info(&format!("tolerance {tol} is not used: the Newton tolerance is the parameter newton_tol"));
+            self.log.info(&format!("fmi2SetupExperiment tolerance {tol} is not used: the Newton tolerance is the parameter newton_tol (the parameter tolerance is the accuracy of modes = auto)"));
         }
         self.core.start_time = start;
         self.core.stop_time = stop;

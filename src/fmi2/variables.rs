@@ -91,6 +91,10 @@ impl Range {
     pub const fn half_open(a: f64, b: f64) -> Range {
         Range { min: Some(a), max: Some(b), min_open: false, max_open: true }
     }
+    /// `(a, b)`
+    pub const fn open(a: f64, b: f64) -> Range {
+        Range { min: Some(a), max: Some(b), min_open: true, max_open: true }
+    }
     /// `> a`
     pub const fn above(a: f64) -> Range {
         Range { min: Some(a), max: None, min_open: true, max_open: false }
@@ -405,6 +409,7 @@ pub static VARIABLES: &[Variable] = &[
     var("skip_torsion_modes", 78, NONE, Range::ANY, "Leave torsion-dominated fixed-interface modes out of the mode set (the paper's mode set had no torsional inertia)", boolean!(cfg.skip_torsion_modes)),
     // A negative value is the sentinel for "= Omega_n" (0 rad/s is a real choice: the standstill modes).
     var("modes_omega", 79, RADS, Range::ANY, "Rotor speed at which the fixed-interface modes are computed (Eq. 56 stiffness); negative (the default -1) means Omega_n, 0 the standstill modes. Unused with reduction 0", Binding::Real { get: |p| p.cfg.modes_omega.unwrap_or(-1.0), set: |p, v| p.cfg.modes_omega = if v < 0.0 { None } else { Some(v) } }),
+    var("tolerance", 80, NONE, Range::open(0.0, 1.0), "Accuracy asked of modes = 'auto': relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)", real!(cfg.tolerance)),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

@@ -109,7 +109,8 @@ pub struct SceneConfig {
     /// Overrides `reduction` per substructure, inner to outer, e.g. "ff,full,fr". (default: empty)
     pub reduction_per_substructure: String,
     /// Fixed-interface modes per reduced substructure: N integers (inner to outer), one integer for
-    /// all, or "all"; empty means the paper's choice ("3,12" fixed-fixed, "9,12" fixed-free with two
+    /// all, "all", or "auto" (the fewest whose truncation estimate meets `tolerance`, see
+    /// `cms::auto_count`); empty means the paper's choice ("3,12" fixed-fixed, "9,12" fixed-free with two
     /// substructures), else 12 each. (default: empty)
     pub modes: String,
     /// Keep the modes below this circular frequency instead (Eq. 26), rad/s; 0 = off. (default: 0)
@@ -117,6 +118,9 @@ pub struct SceneConfig {
     /// Rotor speed at which the modes are computed (Eq. 56), rad/s; None means Omega_n (the FMU
     /// parameter `modes_omega` maps a negative value to None). (default: None)
     pub modes_omega: Option<f64>,
+    /// Relative accuracy asked of `modes = "auto"`, in (0, 1): the RMS error of tip x̄1 and root F1
+    /// against the full FE model with the same mesh, Δt and α. Unused otherwise. (default: 1e-2)
+    pub tolerance: f64,
     /// Leave torsion-dominated modes out of the mode set. (default: false)
     pub skip_torsion_modes: bool,
     /// Initial rotor azimuth about x̄1, rad. (default: 0)
@@ -151,6 +155,7 @@ impl Default for SceneConfig {
             modes: String::new(),
             mode_cutoff: 0.0,
             modes_omega: None,
+            tolerance: 1e-2,
             skip_torsion_modes: false,
         }
     }
@@ -226,6 +231,9 @@ impl SceneConfig {
         if let Some(w) = self.modes_omega {
             finite("modes_omega", w)?;
         }
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(SolverError::param("tolerance", format!("{} is outside (0, 1) (a relative RMS error)", self.tolerance)));
+        }
         self.reductions()?;
         self.mode_selections()?;
         finite("rotor_speed0", self.rotor_speed0)?;
@@ -261,7 +269,21 @@ impl SceneConfig {
         Ok(v)
     }
 
-    /// The mode selection of each substructure (ignored for full ones), inner to outer.
+    /// The load band ω_L of `modes = "auto"`, rad/s: the highest of the rotor speeds (Ω_n, the
+    /// initial speed) and, with the scene load on, its frequencies (Ω_n of the harmonic part, 2π / t1
+    /// of the speed-up pulse).
+    pub fn load_band(&self) -> f64 {
+        let l = &self.load;
+        let mut w = l.omega_n.abs().max(self.rotor_speed0.abs());
+        if self.scene_load {
+            w = w.max(2.0 * std::f64::consts::PI / l.t1);
+        }
+        w
+    }
+
+    /// The mode selection of each substructure (ignored for full ones), inner to outer; for "auto"
+    /// the target (tolerance over the number of reduced substructures) and the load position are
+    /// filled in by `Scene::new`.
     pub fn mode_selections(&self) -> Result<Vec<crate::cms::ModeSelection>, SolverError> {
         use crate::cms::ModeSelection as M;
         let nb = self.substructures;
@@ -283,9 +305,13 @@ impl SceneConfig {
         if text.eq_ignore_ascii_case("all") {
             return Ok(vec![M::All; nb]);
         }
+        if text.eq_ignore_ascii_case("auto") {
+            let a = crate::cms::AutoSpec { target: self.tolerance, omega_load: self.load_band(), load_s3: None };
+            return Ok(vec![M::Auto(a); nb]);
+        }
         let counts: Vec<usize> = text
             .split(',')
-            .map(|t| t.trim().parse::<usize>().map_err(|_| SolverError::param("modes", format!("'{}' is not a non-negative integer (or use \"all\")", t.trim()))))
+            .map(|t| t.trim().parse::<usize>().map_err(|_| SolverError::param("modes", format!("'{}' is not a non-negative integer (or use \"all\" or \"auto\")", t.trim()))))
             .collect::<Result<_, _>>()?;
         match counts.len() {
             1 => Ok(vec![M::Count(counts[0]); nb]),

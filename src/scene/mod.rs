@@ -66,13 +66,22 @@ impl Scene {
         let selections = cfg.mode_selections()?;
         let omega_modes = cfg.modes_omega.unwrap_or(cfg.load.omega_n);
         let mut messages = Vec::new();
+        // The load point: the substructure holding load_radius (the inner one at an interface).
+        let kb = ((cfg.load_radius / ls).ceil() as usize).clamp(1, nb) - 1;
+        let s3 = cfg.load_radius - kb as f64 * ls;
+        let n_reduced = reductions.iter().filter(|r| **r != Reduction::Full).count().max(1);
         for k in 0..nb {
             let interface = match reductions[k] {
                 Reduction::Full => continue,
                 Reduction::FixedFixed => crate::cms::Interface::FixedFixed,
                 Reduction::FixedFree => crate::cms::Interface::FixedFree,
             };
-            let spec = crate::cms::ReductionSpec { interface, modes: selections[k], omega_n: omega_modes, geometric_stiffness: cfg.geometric_stiffness, skip_torsion: cfg.skip_torsion_modes };
+            let mut modes = selections[k];
+            if let crate::cms::ModeSelection::Auto(a) = &mut modes {
+                a.load_s3 = (k == kb).then_some(s3);
+                a.target = cfg.tolerance / n_reduced as f64;
+            }
+            let spec = crate::cms::ReductionSpec { interface, modes, omega_n: omega_modes, geometric_stiffness: cfg.geometric_stiffness, skip_torsion: cfg.skip_torsion_modes };
             let basis = crate::cms::basis(&bodies[k], &spec, k + 1 == nb).map_err(|e| SolverError::param("modes", format!("substructure {}: {e}", k + 1)))?;
             messages.push(format!(
                 "substructure {}: {:?}, {} boundary DOF + {} of {} fixed-interface modes at {omega_modes} rad/s: {:?} rad/s",
@@ -83,6 +92,22 @@ impl Scene {
                 basis.interior,
                 basis.kept.iter().map(|w| (w * 1000.0).round() / 1000.0).collect::<Vec<_>>()
             ));
+            if let Some(r) = &basis.auto {
+                messages.push(format!(
+                    "substructure {}: modes = auto, tolerance {:e}: {} modes, truncation estimate {:.2e} <= {:.2e} = tolerance / {n_reduced} reduced substructure(s) (largest for the {} pattern{}); load band {:.3} rad/s, {} mode(s) below the cutoff {} x {:.3} rad/s",
+                    k + 1,
+                    cfg.tolerance,
+                    basis.kept.len(),
+                    r.estimate,
+                    cfg.tolerance / n_reduced as f64,
+                    r.worst,
+                    r.estimate_one_fewer.map_or(String::new(), |e| format!("; {e:.2e} with one mode fewer")),
+                    r.omega_load,
+                    r.below_cutoff,
+                    crate::cms::AUTO_CUTOFF,
+                    r.omega_load
+                ));
+            }
             bodies[k] = crate::cms::reduce(&bodies[k], basis);
         }
 
@@ -103,9 +128,6 @@ impl Scene {
         }
         let model = Model::new(bodies, rows);
 
-        // The load point: the substructure holding load_radius (the inner one at an interface).
-        let kb = ((cfg.load_radius / ls).ceil() as usize).clamp(1, nb) - 1;
-        let s3 = cfg.load_radius - kb as f64 * ls;
         let load_point = PointLoad { body: kb, observer: model.bodies[kb].point_observer(s3), s3 };
         let l = &cfg.load;
         let pulse = cfg.scene_load.then_some(*l);

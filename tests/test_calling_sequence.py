@@ -184,7 +184,7 @@ OUT_OF_RANGE = [
     ("damping_omega", 0.0), ("p", -0.1), ("p", 1.1), ("t1", 0.0), ("t2", 5.0), ("t2", 10.0),
     ("load_radius", -1.0), ("load_radius", 50.0), ("frame_update_tol", -1e-3), ("mode_cutoff", -1.0),
     ("gravity.x1", float("nan")), ("P0", float("inf")), ("P1", float("nan")), ("Omega_n", float("inf")),
-    ("rotor_speed0", float("nan")), ("azimuth0", float("-inf")),
+    ("rotor_speed0", float("nan")), ("azimuth0", float("-inf")), ("tolerance", 0.0), ("tolerance", 1.0),
 ]
 
 

@@ -7,6 +7,8 @@ pareto.png       speed against accuracy, every configuration of the Section 5 sc
 convergence.png  the reference's convergence in dt, and mesh / substructure refinement of the full model
 stability.png    stable / inaccurate / failed runs over alpha and dt, with the failure reason per cell
 scaling.png      wall time per step against elements per substructure and number of substructures
+auto.png         the modes = "auto" models: reduction error against the full FE model with the same mesh,
+                 dt and alpha, per tolerance (auto.csv; the auto points are also on pareto.png)
 """
 
 import argparse
@@ -56,7 +58,9 @@ def is_paper(r):
 
 def plot_pareto(d, summary):
     rows = read(d / "pareto.csv")
-    styles = {"full FE": ("k", "s"), "fixed-fixed": ("tab:blue", "o"), "fixed-free": ("tab:orange", "^"),
+    auto = read(d / "auto.csv") if (d / "auto.csv").is_file() else []
+    base, rows = rows, rows + auto  # the auto points are drawn with the rest; summarized by plot_auto
+    styles = {"fixed-fixed auto": ("tab:purple", "*"), "full FE": ("k", "s"), "fixed-fixed": ("tab:blue", "o"), "fixed-free": ("tab:orange", "^"),
               "4 x 5 full FE": ("0.4", "D"), "4 x 5 fixed-fixed": ("tab:cyan", "p"), "4 x 5 fixed-free": ("tab:red", "v")}
     fig, axes = plt.subplots(1, 2, figsize=(13, 5.5), sharex=True)
     ceiling = 10.0
@@ -68,7 +72,8 @@ def plot_pareto(d, summary):
         for fam, (c, m) in styles.items():
             g = [r for r in done if r["family"] == fam and r["status"] not in FAILED]
             if g:
-                ax.scatter([num(r[X]) for r in g], [num(r[key]) for r in g], c=c, marker=m, s=24, label=fam)
+                ax.scatter([num(r[X]) for r in g], [num(r[key]) for r in g], c=c, marker=m, s=90 if fam.endswith("auto") else 24,
+                           label=fam + (" (tolerance 1e-1..1e-4)" if fam.endswith("auto") else ""), zorder=3 if fam.endswith("auto") else None)
             h = [r for r in done if r["family"] == fam and r["status"] in FAILED]
             if h:
                 ax.scatter([num(r[X]) for r in h], [num(r[key]) for r in h], facecolors="none", edgecolors=c, marker=m,
@@ -92,6 +97,9 @@ def plot_pareto(d, summary):
                 off = (6, 8) if r["family"] == "fixed-fixed" else (6, -16)
                 ax.annotate(f"paper 33 DOF {r['family']}" + (f" ({r['status']})" if r["status"] in FAILED else ""),
                             (num(r[X]), y), fontsize=7, color="m", xytext=off, textcoords="offset points")
+        for i, r in enumerate(auto):
+            ax.annotate(r["tolerance"], (num(r[X]), num(r[key])), fontsize=7, color="tab:purple",
+                        xytext=(-4, 10 + 9 * (i % 2)), textcoords="offset points")
         ax.axhline(0.05, c="0.6", ls=":", lw=1)
         ax.text(0.99, 0.055, "5 % (inaccurate above)", fontsize=7, color="0.4", ha="right", transform=ax.get_yaxis_transform())
         ax.text(0.99, 1.2e-4, "filled: passes every criterion; hollow: completed, a run criterion broken (see status in pareto.csv)",
@@ -111,13 +119,42 @@ def plot_pareto(d, summary):
     fig.tight_layout()
     fig.savefig(d / "pareto.png", dpi=110)
     plt.close(fig)
-    n_fail = sum(r["status"] in FAILED for r in rows)
-    summary.append(f"- Pareto: {len(rows)} configurations, {n_fail} failed, "
-                   f"{sum(r['status'] == 'inaccurate' for r in rows)} inaccurate, {sum(r['status'] == 'ok' for r in rows)} ok.")
-    for r in rows:
+    n_fail = sum(r["status"] in FAILED for r in base)
+    summary.append(f"- Pareto: {len(base)} configurations, {n_fail} failed, "
+                   f"{sum(r['status'] == 'inaccurate' for r in base)} inaccurate, {sum(r['status'] == 'ok' for r in base)} ok.")
+    for r in base:
         if is_paper(r) or r["family"] == "full FE":
             summary.append(f"  - {r['family']} {r['label']}: {r['n_dof']} DOF, {num(r[X]):.3f} s (wall {num(r['wall_median']):.3f} s), "
                            f"errors tip {num(r['err_tip1']):.2e}, F1 {num(r['err_F1']):.2e}, {r['status']} {r['reason']}")
+
+
+def plot_auto(d, summary):
+    rows = read(d / "auto.csv")
+    tol = np.array([num(r["tolerance"]) for r in rows])
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    ax.loglog(tol, tol, c="0.5", ls="--", lw=1, label="error = tolerance")
+    for key, m, lab in [("err_same_dt_tip1", "o", "tip $\\bar x_1$"), ("err_same_dt_F1", "s", "root $F_1$")]:
+        ax.loglog(tol, [num(r[key]) for r in rows], marker=m, label=f"{lab}, against the full FE model (same mesh, dt, alpha)")
+    ax.loglog(tol, [num(r["err_tip1"]) for r in rows], marker="*", c="tab:purple", ls=":",
+              label="tip $\\bar x_1$, against the Pareto reference (dt = ref_dt)")
+    for r, t in zip(rows, tol):
+        ax.annotate(f"{r['modes'].replace(',', '+')} modes, {r['n_dof']} DOF", (t, num(r["err_same_dt_tip1"])), fontsize=7,
+                    xytext=(4, -10), textcoords="offset points")
+    ax.invert_xaxis()
+    ax.set_xlabel("tolerance")
+    ax.set_ylabel("RMS error over 10-30 s / RMS")
+    ax.set_title('modes = "auto": what each tolerance buys (fixed-fixed, Section 5 scene)')
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(d / "auto.png", dpi=110)
+    plt.close(fig)
+    summary.append('- modes = "auto" (fixed-fixed; errors against the full FE model with the same mesh, dt and alpha; '
+                   'against the Pareto reference in brackets):')
+    for r in rows:
+        summary.append(f"  - tolerance {r['tolerance']}: modes {r['modes']}, {r['n_dof']} DOF, {num(r[X]):.3f} s, "
+                       f"tip {num(r['err_same_dt_tip1']):.2e}, F1 {num(r['err_same_dt_F1']):.2e} "
+                       f"({num(r['err_tip1']):.2e}, {num(r['err_F1']):.2e}), meets tolerance: {r['meets_tolerance'] == '1'}")
 
 
 def plot_convergence(d, summary):
@@ -297,7 +334,7 @@ def main():
     if settings.is_file():
         summary.append("Settings: " + ", ".join(f"{r['key']}={r['value']}" for r in read(settings)))
         summary.append("")
-    for name, f in [("pareto.csv", plot_pareto), ("dt_convergence.csv", plot_convergence),
+    for name, f in [("pareto.csv", plot_pareto), ("auto.csv", plot_auto), ("dt_convergence.csv", plot_convergence),
                     ("stability.csv", plot_stability), ("scaling.csv", plot_scaling)]:
         if (d / name).is_file():
             f(d, summary)

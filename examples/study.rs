@@ -1,10 +1,11 @@
-//! The study (issue 5, sections 1-3): speed against accuracy, the stability map and scaling. Runs
+//! The study (issue 5, sections 1-3 and 5): speed against accuracy (with the auto models), the stability map and scaling. Runs
 //! every configuration in process through the pure solver and writes CSVs into `out/study/`;
 //! `examples/study.py` draws them and `examples/study.sh` does both.
 //!
 //! `cargo run --release --example study -- [key=value ...]`
 //! Keys (defaults in brackets):
-//! - `sections=pareto,stability,scaling` which sections to run [all three]
+//! - `sections=pareto,auto,stability,scaling` which sections to run [all four]; `auto` is the
+//!   `modes = "auto"` models of issue 5, section 5 (auto.csv, drawn on the Pareto chart and in auto.png)
 //! - `out=out/study` output directory
 //! - `repeats=3` timing repeats (the median is reported)
 //! - `threads=2` worker threads of the stability map (timings always run on one thread, alone)
@@ -362,6 +363,68 @@ fn pareto(opts: &Opts) -> Reference {
     reference
 }
 
+// ---------------------------------------------------------------- modes = "auto" (issue 5, section 5)
+
+/// The tolerances of the auto points.
+const AUTO_TOLERANCES: [f64; 4] = [1e-1, 1e-2, 1e-3, 1e-4];
+
+/// The fixed-fixed `modes = "auto"` models for each tolerance, timed as the Pareto cases, with their
+/// errors against the Pareto chart's reference and against the full FE model with the same mesh, Δt
+/// and α (the reduction error alone, which is what `tolerance` bounds). Writes auto.csv.
+fn auto_modes(opts: &Opts, reference: Option<&Reference>) {
+    let base = &opts.base;
+    let owned;
+    let reference = match reference {
+        Some(r) => r,
+        None => {
+            owned = Reference::of(&reference_run(base, opts.ref_dt));
+            &owned
+        }
+    };
+    let same = Reference::of(&reference_run(base, base.dt));
+    let mut text = String::from("family,label,tolerance,dt,substructures,elements,modes,n_dof,wall_median,cpu_median,err_tip1,err_F1,err_same_dt_tip1,err_same_dt_F1,meets_tolerance,status,reason\n");
+    for tol in AUTO_TOLERANCES {
+        let cfg = SceneConfig { reduction: Reduction::FixedFixed, modes: "auto".into(), tolerance: tol, ..base.clone() };
+        let counts: Vec<usize> = Scene::new(&cfg).expect("auto scene").system().model.bodies.iter().map(|b| b.basis.as_ref().map_or(0, |b| b.kept.len())).collect();
+        let (mut walls, mut cpus, mut first) = (Vec::new(), Vec::new(), None);
+        for _ in 0..opts.repeats {
+            let r = simulate(&cfg, T_END).unwrap_or_else(|e| panic!("auto {tol:e}: {e}"));
+            walls.push(r.wall);
+            cpus.push(r.cpu);
+            first.get_or_insert(r);
+        }
+        let r = first.unwrap();
+        let (et, ef) = reference.errors(&r);
+        let (st, sf) = same.errors(&r);
+        let (status, reason) = match r.failure() {
+            Some((code, why)) => (code.to_string(), why),
+            None if et.max(ef) > ACCURACY_TOL => ("inaccurate".into(), String::new()),
+            None => ("ok".into(), String::new()),
+        };
+        let label = format!("tol={tol:e} ({})", counts.iter().map(|c| c.to_string()).collect::<Vec<_>>().join("+"));
+        eprintln!("auto {label}: {} DOF, {:.3} s, errors {et:.2e} {ef:.2e}, against the same-dt full model {st:.2e} {sf:.2e} {status}", r.n_dof, median(cpus.clone()));
+        writeln!(
+            text,
+            "fixed-fixed auto,{label},{tol:e},{},{},{},{},{},{},{},{},{},{},{},{},{status},{}",
+            cfg.dt,
+            cfg.substructures,
+            cfg.elements,
+            csv_text(&counts.iter().map(|c| c.to_string()).collect::<Vec<_>>().join(",")),
+            r.n_dof,
+            num(median(walls)),
+            num(median(cpus)),
+            num(et),
+            num(ef),
+            num(st),
+            num(sf),
+            (st.max(sf) <= tol) as u8,
+            csv_text(&reason)
+        )
+        .unwrap();
+    }
+    write(opts, "auto.csv", &text);
+}
+
 // ---------------------------------------------------------------- section 2: stability map
 
 fn stability(opts: &Opts, reference: Option<Reference>) {
@@ -507,7 +570,7 @@ fn scaling(opts: &Opts) {
 
 fn main() {
     let mut opts = Opts { out: "out/study".into(), repeats: 3, threads: 2, base: SceneConfig::full_fe(), ref_dt: 0.0025, speed_factor: 2.0 };
-    let mut sections = vec!["pareto".to_string(), "stability".into(), "scaling".into()];
+    let mut sections = vec!["pareto".to_string(), "auto".into(), "stability".into(), "scaling".into()];
     for arg in std::env::args().skip(1) {
         let (k, v) = arg.split_once('=').unwrap_or_else(|| panic!("argument '{arg}' is not key=value"));
         let f = || v.parse::<f64>().unwrap_or_else(|_| panic!("{k}: '{v}' is not a number"));
@@ -538,9 +601,10 @@ fn main() {
         match s.as_str() {
             // Timed sections first and alone; the stability map (two threads) after them.
             "pareto" => reference = Some(pareto(&opts)),
+            "auto" => auto_modes(&opts, reference.as_ref()),
             "stability" => continue,
             "scaling" => scaling(&opts),
-            o => panic!("unknown section '{o}' (pareto, stability, scaling)"),
+            o => panic!("unknown section '{o}' (pareto, auto, stability, scaling)"),
         }
         writeln!(settings, "seconds_{s},{:.1}", t.elapsed().as_secs_f64()).unwrap();
     }

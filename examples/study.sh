@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The study (issue 5, sections 1-3): builds the study example, runs every configuration in process
+# The study (issue 5, sections 1-3 and 5): builds the study example, runs every configuration in process
 # (out/study/*.csv), sets up the Python environment and draws the charts (out/study/*.png, summary.md).
 # Arguments go to the study example, e.g. `frame_update_tol=1e-3`, `sections=pareto,scaling`,
 # `repeats=5`, `out=out/study-1mm` (see the header of examples/study.rs).

@@ -104,3 +104,28 @@ fn auto_parameter_checks() {
     let b = Scene::new(&SceneConfig { modes: " AUTO ".into(), ..auto }).unwrap().n_dof();
     assert_eq!(a, b);
 }
+
+#[test]
+fn modes_below_the_cutoff_are_always_kept() {
+    // A speed-up pulse of t1 = 0.1 s puts the load band at 2π/t1 = 62.8 rad/s: with a loose tolerance
+    // every fixed-interface mode below 3 x 62.8 rad/s must still be kept (frequencies from an
+    // independent build of the two substructures), and more modes than with the default band (1.6 rad/s).
+    let t = BladeTable::paper();
+    let q = Substructure::q3_at_root(&t, 22.4, 10, 2.24, 0.0, 0.0);
+    let subs = [(Substructure::fe(&t, 0.0, 10, 2.24, q, 0.0, 0.0), false), (Substructure::fe(&t, 22.4, 10, 2.24, 0.0, 0.0, 0.0), true)];
+    let loose = SceneConfig { reduction: Reduction::FixedFixed, modes: "auto".into(), tolerance: 0.9, ..SceneConfig::default() };
+    let mut fast = loose.clone();
+    fast.load.t1 = 0.1;
+    fast.load.t2 = 1.0;
+    let band = 2.0 * std::f64::consts::PI / 0.1;
+    assert!((fast.load_band() - band).abs() < 1e-12 && (loose.load_band() - 1.6).abs() < 1e-12);
+    let kept = |cfg: &SceneConfig| -> Vec<usize> { Scene::new(cfg).unwrap().system().model.bodies.iter().map(|b| b.basis.as_ref().unwrap().kept.len()).collect() };
+    let (k_fast, k_loose) = (kept(&fast), kept(&loose));
+    for (i, (fe, outermost)) in subs.iter().enumerate() {
+        let spec = ReductionSpec { interface: Interface::FixedFixed, modes: ModeSelection::All, omega_n: 1.6, geometric_stiffness: true, skip_torsion: false };
+        let below = cms::interior_modes(fe, &spec, *outermost).unwrap().freqs.iter().filter(|w| **w < cms::AUTO_CUTOFF * band).count();
+        assert!(below >= 3, "substructure {}: only {below} modes below the cutoff", i + 1);
+        assert!(k_fast[i] >= below, "substructure {}: {} kept, {below} below the cutoff", i + 1, k_fast[i]);
+        assert!(k_fast[i] > k_loose[i], "substructure {}: {} kept at 62.8 rad/s, {} at 1.6 rad/s", i + 1, k_fast[i], k_loose[i]);
+    }
+}

@@ -173,30 +173,29 @@ pub fn interior_modes(fe: &Substructure, spec: &ReductionSpec, outermost: bool) 
     Ok(InteriorModes { boundary, interior, freqs, lambda, phi, candidates })
 }
 
-/// The load patterns of the auto estimate, FE DOF of the substructure: the point load at `load_s3`
-/// along the frame's x1 and x2 when it lies on the substructure, and M times the rigid-body fields
-/// of the frame's motion that load the blade in bending: translations along x1 and x2 (an
-/// acceleration of the frame origin) and rotations about x1 and x2 through node A (an angular
-/// acceleration; the spin about x1 of the rotor is the edgewise one). The axial and torsional
-/// patterns (point load and translation along x3, the centrifugal field x3 e3, rotation about x3)
-/// are left out: the outputs the tolerance is about, tip x̄1 and root F1, are flapwise and on the
-/// straight reference axis the axial and torsional static responses do not move them to first order,
-/// while their static correction needs the first axial fixed-interface mode (about 400 rad/s on the
-/// outer and 1300 rad/s on the inner substructure of the paper blade), which would be demanded at every
-/// tolerance without changing the measured errors (README, "The reduced models").
+/// The load patterns of the auto estimate, FE DOF of the substructure: the flapwise loads, those
+/// along the frame's x1, which is the fixed x̄1 of the outputs the tolerance is about (tip x̄1 and root
+/// F1) up to the deflection: the point load at `load_s3` along x1 when it lies on the substructure, and
+/// M times the rigid-body fields of the frame's motion that load the blade flapwise, a translation
+/// along x1 (an acceleration of the frame origin) and a rotation about x2 through node A (an angular
+/// acceleration, the flapping of the frame). The other patterns are left out: edgewise loads (x2, the
+/// rotor's own angular acceleration) reach the flapwise outputs only through the blade's flap-edge
+/// coupling, and axial and torsional ones (x3, the centrifugal field x3 e3) not to first order, while
+/// their static correction would need edgewise and axial fixed-interface modes (the first axial one is
+/// at about 400 rad/s on the outer and 1300 rad/s on the inner substructure of the paper blade) at every
+/// tolerance; and every mode kept makes the dense reduced step dearer (README, "The reduced models").
+/// That the flapwise patterns suffice is checked on the Section 5 scene (tests/cms_auto.rs).
 pub fn load_patterns(fe: &Substructure, load_s3: Option<f64>) -> Vec<(&'static str, Vec<f64>)> {
     let n = fe.n;
     let nodes = n / 6;
     let mut out = Vec::new();
     if let Some(s3) = load_s3 {
         let o = fe.mesh.observer(s3);
-        for (r, name) in ["point load x1", "point load x2"].into_iter().enumerate() {
-            let mut f = vec![0.0; n];
-            for &(i, v) in &o.rows[r] {
-                f[i] += v;
-            }
-            out.push((name, f));
+        let mut f = vec![0.0; n];
+        for &(i, v) in &o.rows[0] {
+            f[i] += v;
         }
+        out.push(("point load x1", f));
     }
     let m = fe.mass.to_dense();
     let field = |g: &dyn Fn(f64) -> [f64; 6]| -> Vec<f64> {
@@ -207,10 +206,8 @@ pub fn load_patterns(fe: &Substructure, load_s3: Option<f64>) -> Vec<(&'static s
         }
         (0..n).map(|i| (0..n).map(|j| m[(i, j)] * u[j]).sum()).collect()
     };
-    // Rotation about axis a through node A: u = a × (0, 0, s3), φ = a.
+    // Rotation about x2 through node A: u = e2 × (0, 0, s3) = (s3, 0, 0), φ = e2.
     out.push(("translation x1", field(&|_| [1.0, 0.0, 0.0, 0.0, 0.0, 0.0])));
-    out.push(("translation x2", field(&|_| [0.0, 1.0, 0.0, 0.0, 0.0, 0.0])));
-    out.push(("rotation x1", field(&|s| [0.0, -s, 0.0, 1.0, 0.0, 0.0])));
     out.push(("rotation x2", field(&|s| [s, 0.0, 0.0, 0.0, 1.0, 0.0])));
     out
 }

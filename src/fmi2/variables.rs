@@ -91,6 +91,10 @@ impl Range {
     pub const fn half_open(a: f64, b: f64) -> Range {
         Range { min: Some(a), max: Some(b), min_open: false, max_open: true }
     }
+    /// `(a, b)`
+    pub const fn open(a: f64, b: f64) -> Range {
+        Range { min: Some(a), max: Some(b), min_open: true, max_open: true }
+    }
     /// `> a`
     pub const fn above(a: f64) -> Range {
         Range { min: Some(a), max: None, min_open: true, max_open: false }
@@ -407,6 +411,7 @@ pub static VARIABLES: &[Variable] = &[
     var("modes_omega", 79, RADS, Range::ANY, "Rotor speed at which the fixed-interface modes are computed (Eq. 56 stiffness); negative (the default -1) means Omega_n, 0 the standstill modes. Unused with reduction 0", Binding::Real { get: |p| p.cfg.modes_omega.unwrap_or(-1.0), set: |p, v| p.cfg.modes_omega = if v < 0.0 { None } else { Some(v) } }),
     var("hub_radius", 80, M, Range::at_least(0.0), "Distance of the blade root from the rotation axis (a rigid, massless hub); enters the centrifugal terms and Kg. load_radius stays measured from the blade root", real!(cfg.hub_radius)),
     var("blade_length", 81, M, Range::at_least(0.0), "Blade length for OpenFAST blade files given without a BeamDyn primary file; 0 = from the files", real!(cfg.blade_length)),
+    var("tolerance", 82, NONE, Range::open(0.0, 1.0), "Accuracy asked of modes = 'auto': relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)", real!(cfg.tolerance)),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

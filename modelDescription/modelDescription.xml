@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{79c4877b-52a9-1759-e3cf-ee32936f6af3}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{cdfcdc8b-7902-9f65-fddf-ff3993c71124}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -31,6 +31,9 @@
     </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -290,6 +293,9 @@
     <ScalarVariable name="tolerance" valueReference="82" description="Accuracy asked of modes = &apos;auto&apos;: relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.01" min="0.0" max="1.0"/>
     </ScalarVariable>
+    <ScalarVariable name="blade.inertia_x1" valueReference="83" description="Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master&apos;s interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -335,6 +341,7 @@
       <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
+      <Unknown index="84"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -380,6 +387,7 @@
       <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
+      <Unknown index="84"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

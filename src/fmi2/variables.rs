@@ -272,6 +272,7 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
     UnitDef { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
     UnitDef { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1 },
+    UnitDef { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
 ];
 
 /// Frame `k` of the outputs; with fewer frames the last one is repeated (`frame2` = `frame1` for one
@@ -412,6 +413,8 @@ pub static VARIABLES: &[Variable] = &[
     var("hub_radius", 80, M, Range::at_least(0.0), "Distance of the blade root from the rotation axis (a rigid, massless hub); enters the centrifugal terms and Kg. load_radius stays measured from the blade root", real!(cfg.hub_radius)),
     var("blade_length", 81, M, Range::at_least(0.0), "Blade length for OpenFAST blade files given without a BeamDyn primary file; 0 = from the files", real!(cfg.blade_length)),
     var("tolerance", 82, NONE, Range::open(0.0, 1.0), "Accuracy asked of modes = 'auto': relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)", real!(cfg.tolerance)),
+    // ---- the three-blade rotor (issue 6, section 3) ----
+    var("blade.inertia_x1", 83, Some("kg.m2"), Range::ANY, "Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master's interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass)", output!(o => o.inertia_x1)),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

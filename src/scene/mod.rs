@@ -381,7 +381,7 @@ impl Scene {
                 _ => {}
             }
         }
-        let (mut ke, mut se, mut h1) = (0.0, 0.0, 0.0);
+        let (mut ke, mut se, mut h1, mut inertia_x1) = (0.0, 0.0, 0.0, 0.0);
         for (k, b) in m.bodies.iter().enumerate() {
             let f = &s.frames[k];
             let (y, yd) = (m.body_slice(k, &s.z), m.body_slice(k, &s.zd));
@@ -390,6 +390,10 @@ impl Scene {
             se += 0.5 * b.ke.quad(y, y);
             let (p, h) = b.momenta(&vl, &f.omega, y, yd);
             h1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
+            // A rigid spin at 1 rad/s about x̄1 in the current shape: v_c = x̄1 × x̄_c, no elastic rates.
+            let e1 = Vector3::x();
+            let (p, h) = b.momenta(&(f.r.transpose() * e1.cross(&f.xc)), &(f.r.transpose() * e1), y, &vec![0.0; y.len()]);
+            inertia_x1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
         }
         let (lp, lf) = self.sys.load_point_force(s);
         let frames = s.frames.iter().map(|f| FrameOutput { theta: spurrier(&f.r).into(), omega: f.omega.into(), alpha: f.alpha.into() }).collect();
@@ -408,6 +412,7 @@ impl Scene {
             damping_work: s.work_damp,
             angular_momentum: h1,
             rotor_speed: wroot[0],
+            inertia_x1,
             rotor_azimuth: s.azimuth,
             frames,
             constraint_residual: s.residual,

@@ -42,6 +42,11 @@ pub struct Outputs {
     pub angular_momentum: f64,
     /// Rotor speed: hinge rotation rate about x̄1, rad/s.
     pub rotor_speed: f64,
+    /// Rigid inertia of the blade about x̄1 in its current shape (hub radius included), kg m²:
+    /// the angular momentum about x̄1 of a rigid spin at 1 rad/s, from the mass invariants. Section
+    /// rotary inertia about axes across the blade is not modelled (Bernoulli-Euler mass), so it is
+    /// ∫ μ r² for a straight blade.
+    pub inertia_x1: f64,
     /// Rotor azimuth: hinge angle about x̄1, unwrapped, rad.
     pub rotor_azimuth: f64,
     /// Every moving frame, inner to outer.

@@ -6,8 +6,15 @@ References, independent of the master:
   so their in-plane root forces sum to zero;
 - the single blade: with J_hub = 0 and no generator, each of the three blades, loaded as in Section 5,
   must turn exactly as one blade does on the hinge (root_joint = 1), where the FMU itself integrates
-  the rotation; the master's error is of the communication step's order, so it must shrink with it.
+  the rotation; the master's error is of the communication step's order, so it must shrink with it;
+- gravity: at a slow prescribed speed the blade's torque on the hub about x̄1 is its weight's moment,
+  1P with amplitude g ∫ μ r dr, the first mass moment computed here from resources/paper_blade.csv
+  the way the model discretises it (20 equal elements, μ at each element's midpoint by linear
+  interpolation of the table, as the table's header states); the same sums give ∫ μ r² dr for
+  blade.inertia_x1 (the table's calibrated 3.185e6 kg m²).
 """
+
+import math
 
 import pathlib
 import sys
@@ -47,3 +54,48 @@ def test_three_blades_turn_as_one_blade_on_the_hinge(fmu_path):
             assert np.max(np.abs(r[f"rotor.speed#{k}"] - r["omega"])) < 1e-6 * ref[-1]
         diffs.append(worst)
     assert diffs[1] < 0.5 * diffs[0], f"the difference does not shrink with the step: {diffs}"
+
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+G = 9.81
+
+
+def paper_blade_moments(elements=20):
+    """∫ μ, ∫ μ r, ∫ μ r² dr about the root for piecewise-constant μ on equal elements."""
+    lines = [ln for ln in (ROOT / "resources" / "paper_blade.csv").read_text().splitlines()
+             if ln.strip() and not ln.startswith("#")]
+    names = lines[0].split(",")
+    data = np.array([[float(x) for x in ln.split(",")] for ln in lines[1:]])
+    col = {n: data[:, i] for i, n in enumerate(names)}
+    le = col["r_m"][-1] / elements
+    a = np.arange(elements) * le
+    mu = np.interp(a + 0.5 * le, col["r_m"], col["rho_kgm3"] * col["area_m2"])
+    return (mu * le).sum(), (mu * ((a + le) ** 2 - a ** 2) / 2).sum(), (mu * ((a + le) ** 3 - a ** 3) / 3).sum()
+
+
+def one_p_amplitude(fmu_path, omega, revolutions, params=None):
+    """Least-squares fit of root.M1 = c0 + c1 sin ψ + c2 cos ψ over the last two revolutions of a blade
+    turning at a prescribed constant speed under gravity along −x̄3; returns (amplitude, inertia_x1)."""
+    period = 2 * math.pi / omega
+    r = run_rotor(fmu_path, revolutions * period, 0.02, blades=1, prescribed=lambda t: omega,
+                  params={"gravity.x3": -G, **(params or {})})
+    sel = r["t"] >= (revolutions - 2) * period
+    psi = r["rotor.azimuth#1"][sel]
+    c = np.linalg.lstsq(np.column_stack([np.ones_like(psi), np.sin(psi), np.cos(psi)]), r["root.M1#1"][sel],
+                        rcond=None)[0]
+    return math.hypot(c[1], c[2]), r["blade.inertia_x1#1"][0]
+
+
+def test_gravity_gives_the_1p_torque_of_the_weight(fmu_path):
+    mass, s1, s2 = paper_blade_moments()
+    assert abs(mass / 1e4 - 1) < 1e-6  # the table's stated 10 t: the sums read the table as the model does
+    slow, inertia = one_p_amplitude(fmu_path, 0.2, 3)
+    print(f"blade.inertia_x1 = {inertia:.6g} kg m² against ∫ μ r² dr = {s2:.6g} kg m²")
+    assert abs(inertia / s2 - 1) < 1e-9
+    print(f"0.2 rad/s: 1P amplitude of root.M1 {slow:.6g} N m against g ∫ μ r dr = {G * s1:.6g} N m "
+          f"({slow / (G * s1) - 1:+.2%})")
+    assert abs(slow / (G * s1) - 1) < 5e-3
+    fast, _ = one_p_amplitude(fmu_path, 1.6, 8)
+    print(f"1.6 rad/s: 1P amplitude {fast:.6g} N m ({fast / (G * s1) - 1:+.2%} against g ∫ μ r dr)")
+    # Reported, not specified: centrifugal stiffening of the edgewise sag raises it by a few per cent.
+    assert 0 < fast / slow - 1 < 0.05

@@ -29,7 +29,7 @@ from fmpy.fmi2 import FMU2Slave
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 READ = ["root.F1", "root.F2", "root.F3", "root.M1", "root.M2", "root.M3", "root.M_flap", "root.M_edge",
-        "rotor.speed", "rotor.azimuth", "blade.inertia_x1"]
+        "rotor.speed", "rotor.azimuth", "rotor.angular_momentum", "blade.inertia_x1"]
 
 
 class Blade:
@@ -176,18 +176,18 @@ def run_rotor(fmu, stop, dt, j_hub=0.0, k_gen=0.0, omega0=0.0, params=None, blad
     return res
 
 
-def single_blade(fmu, stop, dt, params=None):
-    """One blade on the hinge (root_joint = 1): its rotor speed at each communication point."""
+def single_blade(fmu, stop, dt, params=None, what="rotor.speed"):
+    """One blade on the hinge (root_joint = 1): output `what` at each communication point."""
     md = read_model_description(fmu, validate=False)
     unzipdir = tempfile.mkdtemp(prefix="rotor1-")
     extract(fmu, unzipdir=unzipdir)
     b = Blade(md, unzipdir, "single", {"root_joint": 1, **(params or {})})
     try:
-        t, out = 0.0, [b.read()["rotor.speed"]]
+        t, out = 0.0, [b.read()[what]]
         for i in range(int(round(stop / dt))):
             b.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=dt)
             t = (i + 1) * dt
-            out.append(b.read()["rotor.speed"])
+            out.append(b.read()[what])
     finally:
         b.free()
         shutil.rmtree(unzipdir, ignore_errors=True)

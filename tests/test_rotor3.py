@@ -7,6 +7,9 @@ References, independent of the master:
 - the single blade: with J_hub = 0 and no generator, each of the three blades, loaded as in Section 5,
   must turn exactly as one blade does on the hinge (root_joint = 1), where the FMU itself integrates
   the rotation; the master's error is of the communication step's order, so it must shrink with it;
+- with a hub inertia J_hub = 3 I_b (and no generator) the rotor's angular momentum J_hub Ω + Σ H1_i
+  is the time integral of the applied torques, the same as three single blades on the hinge have
+  (the Section 5 load's torque barely depends on the motion), and Ω is half as large;
 - gravity: at a slow prescribed speed the blade's torque on the hub about x̄1 is its weight's moment,
   1P with amplitude g ∫ μ r dr, the first mass moment computed here from resources/paper_blade.csv
   the way the model discretises it (20 equal elements, μ at each element's midpoint by linear
@@ -54,6 +57,20 @@ def test_three_blades_turn_as_one_blade_on_the_hinge(fmu_path):
             assert np.max(np.abs(r[f"rotor.speed#{k}"] - r["omega"])) < 1e-6 * ref[-1]
         diffs.append(worst)
     assert diffs[1] < 0.5 * diffs[0], f"the difference does not shrink with the step: {diffs}"
+
+
+def test_a_hub_inertia_keeps_the_angular_momentum(fmu_path):
+    h_single = single_blade(fmu_path, 10.0, 0.02, what="rotor.angular_momentum")[-1]
+    w_single = single_blade(fmu_path, 10.0, 0.02)[-1]
+    r = run_rotor(fmu_path, 10.0, 0.02, j_hub=0.0)
+    j_hub = 3 * r["blade.inertia_x1#1"][0]
+    r = run_rotor(fmu_path, 10.0, 0.02, j_hub=j_hub)
+    h = j_hub * r["omega"][-1] + sum(r[f"rotor.angular_momentum#{k}"][-1] for k in (1, 2, 3))
+    print(f"J_hub = 3 I_b: H at 10 s {h:.7g} N m s against 3 H1 of one hinged blade {3 * h_single:.7g} "
+          f"({h / (3 * h_single) - 1:+.1e}); rotor speed {r['omega'][-1]:.6f} rad/s against half the single "
+          f"blade's {w_single / 2:.6f} ({r['omega'][-1] / (w_single / 2) - 1:+.1e})")
+    assert abs(h / (3 * h_single) - 1) < 1e-3
+    assert abs(r["omega"][-1] / (w_single / 2) - 1) < 1e-2
 
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]

@@ -442,6 +442,7 @@ fn stability(opts: &Opts, reference: Option<Reference>) {
     let full = |c: &SceneConfig| SceneConfig { reduction: Reduction::Full, ..c.clone() };
     let no_kg = SceneConfig { geometric_stiffness: false, ..base.clone() };
     let frozen = SceneConfig { update_frames: false, ..base.clone() };
+    let paper_rates = SceneConfig { paper_frame_rates: true, ..base.clone() };
     let speed = format!("rotor speed x{}", opts.speed_factor);
     // (model, variant, configuration, uses the higher-speed reference)
     let panels: Vec<(&str, String, SceneConfig, bool)> = vec![
@@ -452,6 +453,8 @@ fn stability(opts: &Opts, reference: Option<Reference>) {
         ("fixed-fixed 3+12", "no geometric stiffness".into(), ff(&no_kg), false),
         ("full FE", "frames never updated".into(), full(&frozen), false),
         ("fixed-fixed 3+12", "frames never updated".into(), ff(&frozen), false),
+        ("full FE", "paper's frame rates (Eqs. 43, 52-54)".into(), full(&paper_rates), false),
+        ("fixed-fixed 3+12", "paper's frame rates (Eqs. 43, 52-54)".into(), ff(&paper_rates), false),
         ("full FE", speed.clone(), full(&fast), true),
         ("fixed-fixed 3+12", speed.clone(), ff(&fast), true),
     ];

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{79c4877b-52a9-1759-e3cf-ee32936f6af3}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{8f400c8a-c4b1-d94c-953b-6106a978a78f}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -289,6 +289,153 @@
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="82" description="Accuracy asked of modes = &apos;auto&apos;: relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.01" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_stations" valueReference="83" description="Radii of the load stations F_station[i], m from the blade root along the blade: at most 16 numbers, comma or space separated, strictly increasing, each on the blade. Empty: no stations (a nonzero F_station input is then an error)" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[1].x1" valueReference="84" description="Point force at load station 1 (radius 1 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[1].x2" valueReference="85" description="Point force at load station 1, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[1].x3" valueReference="86" description="Point force at load station 1, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[2].x1" valueReference="87" description="Point force at load station 2 (radius 2 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[2].x2" valueReference="88" description="Point force at load station 2, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[2].x3" valueReference="89" description="Point force at load station 2, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[3].x1" valueReference="90" description="Point force at load station 3 (radius 3 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[3].x2" valueReference="91" description="Point force at load station 3, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[3].x3" valueReference="92" description="Point force at load station 3, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[4].x1" valueReference="93" description="Point force at load station 4 (radius 4 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[4].x2" valueReference="94" description="Point force at load station 4, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[4].x3" valueReference="95" description="Point force at load station 4, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[5].x1" valueReference="96" description="Point force at load station 5 (radius 5 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[5].x2" valueReference="97" description="Point force at load station 5, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[5].x3" valueReference="98" description="Point force at load station 5, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[6].x1" valueReference="99" description="Point force at load station 6 (radius 6 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[6].x2" valueReference="100" description="Point force at load station 6, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[6].x3" valueReference="101" description="Point force at load station 6, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[7].x1" valueReference="102" description="Point force at load station 7 (radius 7 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[7].x2" valueReference="103" description="Point force at load station 7, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[7].x3" valueReference="104" description="Point force at load station 7, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[8].x1" valueReference="105" description="Point force at load station 8 (radius 8 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[8].x2" valueReference="106" description="Point force at load station 8, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[8].x3" valueReference="107" description="Point force at load station 8, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[9].x1" valueReference="108" description="Point force at load station 9 (radius 9 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[9].x2" valueReference="109" description="Point force at load station 9, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[9].x3" valueReference="110" description="Point force at load station 9, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[10].x1" valueReference="111" description="Point force at load station 10 (radius 10 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[10].x2" valueReference="112" description="Point force at load station 10, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[10].x3" valueReference="113" description="Point force at load station 10, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[11].x1" valueReference="114" description="Point force at load station 11 (radius 11 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[11].x2" valueReference="115" description="Point force at load station 11, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[11].x3" valueReference="116" description="Point force at load station 11, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[12].x1" valueReference="117" description="Point force at load station 12 (radius 12 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[12].x2" valueReference="118" description="Point force at load station 12, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[12].x3" valueReference="119" description="Point force at load station 12, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[13].x1" valueReference="120" description="Point force at load station 13 (radius 13 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[13].x2" valueReference="121" description="Point force at load station 13, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[13].x3" valueReference="122" description="Point force at load station 13, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[14].x1" valueReference="123" description="Point force at load station 14 (radius 14 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[14].x2" valueReference="124" description="Point force at load station 14, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[14].x3" valueReference="125" description="Point force at load station 14, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[15].x1" valueReference="126" description="Point force at load station 15 (radius 15 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[15].x2" valueReference="127" description="Point force at load station 15, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[15].x3" valueReference="128" description="Point force at load station 15, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[16].x1" valueReference="129" description="Point force at load station 16 (radius 16 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[16].x2" valueReference="130" description="Point force at load station 16, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_station[16].x3" valueReference="131" description="Point force at load station 16, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

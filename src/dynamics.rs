@@ -48,6 +48,8 @@ pub struct PointLoad {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepInputs {
     pub f_ext: Vector3<f64>,
+    /// Fixed-frame forces at the load stations (`System::stations`, same order; the rest unused).
+    pub f_station: [[f64; 3]; crate::scene::config::MAX_STATIONS],
     pub root_torque: f64,
     /// Prescribed hub angular velocity about x̄1 at the end of the step, rad/s.
     pub hub_rate_end: f64,
@@ -143,6 +145,8 @@ pub struct System {
     pub model: Model,
     pub settings: Settings,
     pub load_point: PointLoad,
+    /// The load stations (`load_stations`), inner to outer.
+    pub stations: Vec<PointLoad>,
     pub pulse: Option<SceneLoad>,
     mats: Vec<BodyMatrices>,
     kkt: Option<SparseKkt>,
@@ -152,10 +156,10 @@ pub struct System {
 }
 
 impl System {
-    pub fn new(model: Model, settings: Settings, load_point: PointLoad, pulse: Option<SceneLoad>) -> Self {
+    pub fn new(model: Model, settings: Settings, load_point: PointLoad, stations: Vec<PointLoad>, pulse: Option<SceneLoad>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
-        let mut sys = System { model, settings, load_point, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -209,6 +213,12 @@ impl System {
         let off = self.model.offsets[lp.body];
         let n = self.model.bodies[lp.body].n;
         lp.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
+        for (st, fs) in self.stations.iter().zip(inputs.f_station.iter()) {
+            let fl = frames[st.body].r.transpose() * Vector3::from(*fs);
+            let off = self.model.offsets[st.body];
+            let n = self.model.bodies[st.body].n;
+            st.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
+        }
         if inputs.root_torque != 0.0 {
             let m = frames[0].r.transpose() * Vector3::new(inputs.root_torque, 0.0, 0.0);
             let n0 = self.model.bodies[0].n;
@@ -240,6 +250,11 @@ impl System {
         let m = self.motion(lp.body, &lp.observer, lp.s3, s);
         let (_, v, _) = fr.point_kinematics(&m);
         let mut p_ext = force.dot(&v);
+        for (st, fs) in self.stations.iter().zip(inputs.f_station.iter()) {
+            let m = self.motion(st.body, &st.observer, st.s3, s);
+            let (_, v, _) = s.frames[st.body].point_kinematics(&m);
+            p_ext += Vector3::from(*fs).dot(&v);
+        }
         if inputs.root_torque != 0.0 {
             let b = &self.model.bodies[0];
             let ma = self.motion(0, &b.node_a, 0.0, s);

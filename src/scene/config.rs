@@ -95,6 +95,10 @@ pub struct SceneConfig {
     pub load: SceneLoad,
     /// Radius of the scene load and of `F_ext`, m from the root along the blade. (default: 29.12)
     pub load_radius: f64,
+    /// Radii of the load stations of `Inputs::f_station`, m from the root along the blade: at most
+    /// `MAX_STATIONS` numbers, comma or space separated, strictly increasing, each on the blade (checked
+    /// when the scene is built). Empty: no stations. (default: empty)
+    pub load_stations: String,
     /// Update the moving frames (Eqs. 41-54). (default: true)
     pub update_frames: bool,
     /// Update a frame only when |u_A| or |u_B| exceeds this, m; 0 updates every step. (default: 0)
@@ -156,6 +160,7 @@ impl Default for SceneConfig {
             scene_load: true,
             load: SceneLoad::default(),
             load_radius: 29.12,
+            load_stations: String::new(),
             update_frames: true,
             frame_update_tol: 0.0,
             geometric_stiffness: true,
@@ -231,6 +236,7 @@ impl SceneConfig {
             return Err(SolverError::param("t2", format!("{} must be > t1 = {}", l.t2, l.t1)));
         }
         finite("load_radius", self.load_radius)?;
+        self.station_radii()?;
         finite("frame_update_tol", self.frame_update_tol)?;
         if self.frame_update_tol < 0.0 {
             return Err(SolverError::param("frame_update_tol", format!("{} must be >= 0 m", self.frame_update_tol)));
@@ -268,6 +274,30 @@ impl SceneConfig {
     /// The Section 5 scene with the full FE model (132 DOF).
     pub fn full_fe() -> Self {
         SceneConfig { reduction: Reduction::Full, ..SceneConfig::default() }
+    }
+
+    /// The radii of `load_stations`, checked for form (numbers, at most `MAX_STATIONS`, finite,
+    /// >= 0, strictly increasing); that they lie on the blade is checked when the blade is read.
+    pub fn station_radii(&self) -> Result<Vec<f64>, SolverError> {
+        let err = |m: String| SolverError::param("load_stations", m);
+        let radii: Vec<f64> = self
+            .load_stations
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|t| !t.is_empty())
+            .map(|t| t.parse::<f64>().map_err(|_| err(format!("'{t}' is not a number (radii in m, comma or space separated)"))))
+            .collect::<Result<_, _>>()?;
+        if radii.len() > MAX_STATIONS {
+            return Err(err(format!("{} radii given; at most {MAX_STATIONS} stations", radii.len())));
+        }
+        for (i, r) in radii.iter().enumerate() {
+            if !r.is_finite() || *r < 0.0 {
+                return Err(err(format!("station {} at {r} m is off the blade (radii are >= 0 m from the root)", i + 1)));
+            }
+            if i > 0 && *r <= radii[i - 1] {
+                return Err(err(format!("station {} at {r} m does not lie beyond station {} at {} m (radii must be strictly increasing)", i + 1, i, radii[i - 1])));
+            }
+        }
+        Ok(radii)
     }
 
     /// The model of each substructure, inner to outer.
@@ -343,11 +373,18 @@ impl SceneConfig {
     }
 }
 
+/// Most load stations (`load_stations`, `Inputs::f_station`); FMI variables are static, so the FMU
+/// declares this many station inputs.
+pub const MAX_STATIONS: usize = 16;
+
 /// Inputs held over a communication step (rotor speed is interpolated, see `Scene::advance`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Inputs {
     /// Fixed-frame point force at `load_radius`, N, added to the scene load.
     pub f_ext: [f64; 3],
+    /// Fixed-frame point forces at the `load_stations` radii, N (index i = station i + 1); a nonzero
+    /// force at an index beyond the stations given is an error at the step.
+    pub f_station: [[f64; 3]; MAX_STATIONS],
     /// Torque on the blade root about +x̄1, N m (a generator torque is negative).
     pub root_torque: f64,
     /// Prescribed rotor speed, rad/s (root joint 3 only).

@@ -50,6 +50,10 @@ impl Scene {
         if !(0.0..=length).contains(&cfg.load_radius) {
             return Err(SolverError::param("load_radius", format!("{} m is off the blade [0, {length}] m", cfg.load_radius)));
         }
+        let station_radii = cfg.station_radii()?;
+        if let Some((i, r)) = station_radii.iter().enumerate().find(|(_, r)| **r > length) {
+            return Err(SolverError::param("load_stations", format!("station {} at {r} m is off the blade [0, {length}] m", i + 1)));
+        }
         let (nb, ne) = (cfg.substructures, cfg.elements);
         let ls = length / nb as f64;
         let le = ls / ne as f64;
@@ -69,9 +73,13 @@ impl Scene {
         let selections = cfg.mode_selections()?;
         let omega_modes = cfg.modes_omega.unwrap_or(cfg.load.omega_n);
         let mut messages = Vec::new();
-        // The load point: the substructure holding load_radius (the inner one at an interface).
-        let kb = ((cfg.load_radius / ls).ceil() as usize).clamp(1, nb) - 1;
-        let s3 = cfg.load_radius - kb as f64 * ls;
+        // A load point: the substructure holding the radius (the inner one at an interface) and the
+        // position in it.
+        let locate = |r: f64| {
+            let kb = ((r / ls).ceil() as usize).clamp(1, nb) - 1;
+            (kb, r - kb as f64 * ls)
+        };
+        let (kb, s3) = locate(cfg.load_radius);
         let n_reduced = reductions.iter().filter(|r| **r != Reduction::Full).count().max(1);
         for k in 0..nb {
             let interface = match reductions[k] {
@@ -132,7 +140,12 @@ impl Scene {
         }
         let model = Model::new(bodies, rows);
 
-        let load_point = PointLoad { body: kb, observer: model.bodies[kb].point_observer(s3), s3 };
+        let point_load = |r: f64| {
+            let (body, s3) = locate(r);
+            PointLoad { body, observer: model.bodies[body].point_observer(s3), s3 }
+        };
+        let load_point = point_load(cfg.load_radius);
+        let stations: Vec<PointLoad> = station_radii.iter().map(|r| point_load(*r)).collect();
         let l = &cfg.load;
         let pulse = cfg.scene_load.then_some(*l);
         let mass: f64 = model.bodies.iter().map(|b| b.mass_total).sum();
@@ -183,7 +196,7 @@ impl Scene {
             f_ext: Vector3::zeros(),
             root_torque: 0.0,
         };
-        let mut sys = System::new(model, settings, load_point, pulse);
+        let mut sys = System::new(model, settings, load_point, stations, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
         messages.insert(0, format!("flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg, hub radius {hub} m", mass));
         for (k, note) in table.notes.iter().enumerate() {
@@ -219,18 +232,36 @@ impl Scene {
             .map_err(|e| SolverError::param("modal analysis", e))
     }
 
+    /// Every input finite; no force at a station index beyond `load_stations` (it would act nowhere).
+    fn check_inputs(&self, inputs: &Inputs) -> Result<(), SolverError> {
+        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in)] {
+            if !v.is_finite() {
+                return Err(SolverError::param(name, format!("input {v} is not finite")));
+            }
+        }
+        let used = self.sys.stations.len();
+        for (i, f) in inputs.f_station.iter().enumerate() {
+            for (c, v) in f.iter().enumerate() {
+                let name = || format!("F_station[{}].x{}", i + 1, c + 1);
+                if !v.is_finite() {
+                    return Err(SolverError::param(&name(), format!("input {v} is not finite")));
+                }
+                if i >= used && *v != 0.0 {
+                    return Err(SolverError::param(&name(), format!("input {v} N at station {} but load_stations gives {used} station(s)", i + 1)));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Makes the initial accelerations and multipliers consistent with the inputs that hold from
     /// t = 0 (an importer sets them before ExitInitializationMode). Only valid before the first step.
     pub fn set_initial_inputs(&mut self, inputs: &Inputs) -> Result<(), SolverError> {
         if self.state.t != 0.0 {
             return Err(SolverError::param("initial inputs", "can only be set before the first step"));
         }
-        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in)] {
-            if !v.is_finite() {
-                return Err(SolverError::param(name, format!("input {v} is not finite")));
-            }
-        }
-        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate };
+        self.check_inputs(inputs)?;
+        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate };
         self.state.f_ext = si.f_ext;
         self.state.root_torque = si.root_torque;
         self.sys.initialize(&mut self.state, &si)
@@ -276,11 +307,7 @@ impl Scene {
         if !(h > 0.0 && h.is_finite()) {
             return Err(SolverError::param("communication step", format!("{h} must be a finite number > 0")));
         }
-        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in)] {
-            if !v.is_finite() {
-                return Err(SolverError::param(name, format!("input {v} is not finite")));
-            }
-        }
+        self.check_inputs(inputs)?;
         let dt = self.cfg.dt;
         let n = ((h / dt) - 1e-9).ceil().max(1.0) as usize;
         let t0 = self.state.t;
@@ -303,7 +330,7 @@ impl Scene {
                 t0 + h * (k + 1) as f64 / n as f64
             };
             let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
-            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t) };
+            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t) };
             s = self.substep(&s, t_end, &si, 0)?;
             iters += s.iterations;
             updates += s.updates;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{8f400c8a-c4b1-d94c-953b-6106a978a78f}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{26856f26-6273-be4f-7a18-c727eeb94f75}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -436,6 +436,9 @@
     </ScalarVariable>
     <ScalarVariable name="F_station[16].x3" valueReference="131" description="Point force at load station 16, fixed-frame x3 component" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch" valueReference="132" description="Pitch of the blade about its own axis (the root x3) at the root joint: the root is held at R_hub * R_x3(pitch). Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial pitch" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

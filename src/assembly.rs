@@ -124,6 +124,15 @@ impl Model {
         (body, frames[e.body].r * body)
     }
 
+    /// The body vector of a rotation row: against the hub (the root rows) turned by −pitch about x3.
+    fn root_vector(&self, na: &Vector3<f64>, b: &Partner, pitch: f64) -> Vector3<f64> {
+        match b {
+            Partner::Body(..) => *na,
+            _ if pitch == 0.0 => *na,
+            _ => rodrigues(&Vector3::new(0.0, 0.0, -pitch)) * na,
+        }
+    }
+
     fn partner_vector(&self, p: &Partner, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
         match p {
             Partner::Body(e, n) => self.node_vector(*e, n, frames, z).1,
@@ -133,7 +142,9 @@ impl Model {
     }
 
     /// Value and gradient of constraint row `i` (Eqs. 16, 19) for frames, coordinates z and hub angle ψ.
-    pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], psi: f64) -> RowEval {
+    /// `pitch` turns the root's body vectors of the rows against the hub by −pitch about the body x3,
+    /// so that the root is held at R_hub · R_x3(pitch).
+    pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], psi: f64, pitch: f64) -> RowEval {
         match &self.rows[i] {
             Row::Position { a, b, k } => {
                 let mut value = self.node_position(*a, frames, z)[*k];
@@ -169,6 +180,7 @@ impl Model {
             Row::Orientation { a, na, b } => {
                 // Gradients with the spatial spin of the rotated vectors, δ(R exp(φ̃) n) ≈ R (δφ × n*),
                 // exact at φ = 0 and within O(|φ|) otherwise (Newton then converges linearly, fast).
+                let na = &self.root_vector(na, b, pitch);
                 let (na_star, va) = self.node_vector(*a, na, frames, z);
                 let m = self.partner_vector(b, frames, z, psi);
                 let ca = na_star.cross(&(frames[a.body].r.transpose() * m));
@@ -189,7 +201,7 @@ impl Model {
     /// Moment on the hub about the root point of the multiplier λ of a row against the hub: λ (R* n × m)
     /// for a rotation row; for a hinge root row (force λ e_k on the hub at the root, its φ gradient a
     /// moment on the blade), −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
-    pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
+    pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], psi: f64, pitch: f64) -> Vector3<f64> {
         match &self.rows[i] {
             Row::RootOnHub { a, k, arm, spinning: false } => {
                 let e3 = self.node_vector(*a, &Vector3::z(), frames, z).1;
@@ -198,7 +210,7 @@ impl Model {
                 e3.cross(&ek) * (-arm * lambda)
             }
             Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
-                let va = self.node_vector(*a, na, frames, z).1;
+                let va = self.node_vector(*a, &self.root_vector(na, b, pitch), frames, z).1;
                 va.cross(&self.partner_vector(b, frames, z, psi)) * lambda
             }
             _ => Vector3::zeros(),

@@ -53,6 +53,8 @@ pub struct StepInputs {
     pub root_torque: f64,
     /// Prescribed hub angular velocity about x̄1 at the end of the step, rad/s.
     pub hub_rate_end: f64,
+    /// Prescribed pitch about the root's x3 axis at the end of the step, rad.
+    pub pitch_end: f64,
 }
 
 /// The complete dynamic state (a plain value: cloning it is an FMU state).
@@ -67,6 +69,8 @@ pub struct State {
     /// Prescribed hub angle ψ about x̄1 and its rate (root joints 2 and 3).
     pub psi: f64,
     pub psi_rate: f64,
+    /// Prescribed pitch of the root about its x3 axis (input `pitch`), rad.
+    pub pitch: f64,
     pub work_ext: f64,
     pub work_damp: f64,
     pub power_ext: f64,
@@ -92,13 +96,13 @@ impl State {
         for x in [&self.z, &self.zd, &self.zdd, &self.lam] {
             v.extend_from_slice(x);
         }
-        v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque]);
+        v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
         v
     }
 
     /// Inverse of `to_vec`, checked against the expected dimensions.
     pub fn from_vec(v: &[f64], frames: usize, n: usize, nc: usize) -> Result<State, String> {
-        let want = 4 + 24 * frames + 3 * n + nc + 15;
+        let want = 4 + 24 * frames + 3 * n + nc + 16;
         if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 {
             return Err(format!("state has {} numbers for dimensions {:?}; this model needs {want}", v.len(), v.get(1..4)));
         }
@@ -114,7 +118,7 @@ impl State {
             fr.push(Frame { xc: v3(0), vc: v3(3), ac: v3(6), r: nalgebra::Matrix3::from_column_slice(&x[9..18]), omega: v3(18), alpha: v3(21) });
         }
         let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
-        let s = take(15);
+        let s = take(16);
         Ok(State {
             t: v[0],
             frames: fr,
@@ -135,6 +139,7 @@ impl State {
             gap: s[10],
             f_ext: Vector3::new(s[11], s[12], s[13]),
             root_torque: s[14],
+            pitch: s[15],
         })
     }
 }
@@ -179,7 +184,7 @@ impl System {
         let frames: Vec<Frame> = (0..self.model.bodies.len()).map(|_| Frame::at_rest(Vector3::zeros(), nalgebra::Matrix3::identity())).collect();
         let z = vec![0.0; nd];
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &frames, &z, 0.0);
+            let e = self.model.eval_row(i, &frames, &z, 0.0, 0.0);
             for (end, _) in e.grads.iter() {
                 let Some(end) = end else { continue };
                 let o = self.model.observer(*end);
@@ -326,7 +331,7 @@ impl System {
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi);
+            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi, s.pitch);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst = worst.max(e.value.abs() * scale);
             r[nd + i] = -cs * e.value;
@@ -468,6 +473,7 @@ impl System {
         }
         s.psi = s0.psi + 0.5 * (s0.psi_rate + inputs.hub_rate_end) * dt;
         s.psi_rate = inputs.hub_rate_end;
+        s.pitch = inputs.pitch_end;
         let nd = self.model.n_dof();
         let tol = self.settings.newton_tol;
         let len = self.settings.length;

@@ -105,7 +105,7 @@ fn flap_frequency_rises_with_the_hub_as_southwell_with_offset() {
 #[test]
 fn clamped_non_rotating_blade_is_unchanged_by_the_hub() {
     let h = 4.0;
-    let inputs = Inputs { f_ext: [2e4, -1e4, 5e3], root_torque: 0.0, rotor_speed_in: 0.0 };
+    let inputs = Inputs { f_ext: [2e4, -1e4, 5e3], root_torque: 0.0, rotor_speed_in: 0.0, ..Inputs::default() };
     for (update_frames, tol) in [(false, 1e-9), (true, 1e-4)] {
         let run = |hub: f64| {
             let mut cfg = scene(hub, RootJoint::Clamped).config().clone();
@@ -209,7 +209,7 @@ fn hinge_with_hub_conserves_the_angular_impulse() {
 #[test]
 fn hinge_root_moment_is_taken_at_the_blade_root() {
     let h = 4.0;
-    let inputs = Inputs { f_ext: [3e4, 0.0, 0.0], root_torque: 0.0, rotor_speed_in: 0.0 };
+    let inputs = Inputs { f_ext: [3e4, 0.0, 0.0], root_torque: 0.0, rotor_speed_in: 0.0, ..Inputs::default() };
     let run = |joint: RootJoint| {
         let mut cfg = scene(h, joint).config().clone();
         cfg.update_frames = false;

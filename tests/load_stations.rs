@@ -24,7 +24,7 @@ fn static_tip(r: f64, f: [f64; 3]) -> Vector3<f64> {
     let model = &sys.model;
     let st = scene.state();
     let n = model.n_dof();
-    let z = null_space(&constraint_jacobian(model, &st.frames, &st.z, st.psi));
+    let z = null_space(&constraint_jacobian(model, &st.frames, &st.z, st.psi, st.pitch));
     let mut k = Mat::<f64>::zeros(n, n);
     for (i, b) in model.bodies.iter().enumerate() {
         let off = model.offsets[i];

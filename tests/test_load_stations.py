@@ -55,3 +55,18 @@ def test_force_at_an_unused_station_is_an_error(instance):
     with pytest.raises(FMICallException):
         inst.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
     log.assert_error_mentions("F_station[3].x2", "2 station")
+
+
+def test_pitch_a_quarter_turn_exchanges_flap_and_edge(fmu_path):
+    """pitch = pi/2 set before the first step: F_ext along x1 acts on the blade's -x2 (edgewise) axis,
+    so the tip deflection is the unpitched Rust static solution under -F along x2, turned by pi/2 about
+    x3 (within 0.1 % of its size)."""
+    force = 1.0e3
+    r = simulate_fmu(fmu_path, stop_time=30.0, output_interval=0.1,
+                     start_values={**CLAMPED, "F_ext.x1": force, "pitch": np.pi / 2},
+                     output=["tip.x1", "tip.x2"])
+    d = np.array([r["tip.x1"][-1] - r["tip.x1"][0], r["tip.x2"][-1] - r["tip.x2"][0]])
+    u = rust_static_tip(root_joint=2, load_radius=29.12, fx=0.0, fy=-force, fz=0.0)
+    expected = np.array([-u[1], u[0]])
+    assert expected[0] > 0
+    assert np.all(np.abs(d - expected) <= 1e-3 * expected[0]), (d, expected)

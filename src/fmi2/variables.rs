@@ -462,6 +462,7 @@ pub static VARIABLES: &[Variable] = &[
     var("F_station[16].x1", 129, N, Range::ANY, "Point force at load station 16 (radius 16 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[15][0])),
     var("F_station[16].x2", 130, N, Range::ANY, "Point force at load station 16, fixed-frame x2 component", input!(f_station[15][1])),
     var("F_station[16].x3", 131, N, Range::ANY, "Point force at load station 16, fixed-frame x3 component", input!(f_station[15][2])),
+    var("pitch", 132, RAD, Range::ANY, "Pitch of the blade about its own axis (the root x3) at the root joint: the root is held at R_hub * R_x3(pitch). Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial pitch", input!(pitch)),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

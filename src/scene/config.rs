@@ -389,4 +389,7 @@ pub struct Inputs {
     pub root_torque: f64,
     /// Prescribed rotor speed, rad/s (root joint 3 only).
     pub rotor_speed_in: f64,
+    /// Pitch of the blade about its own axis (the root's x3) at the root joint, rad, linearly
+    /// interpolated over the communication step from its previous value.
+    pub pitch: f64,
 }

@@ -195,6 +195,7 @@ impl Scene {
             gap: 0.0,
             f_ext: Vector3::zeros(),
             root_torque: 0.0,
+            pitch: 0.0,
         };
         let mut sys = System::new(model, settings, load_point, stations, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
@@ -228,13 +229,13 @@ impl Scene {
     /// Fixed-base circular frequencies and mode shapes with the Eq. 56 stiffness at rotor speed Ω,
     /// in the scene's frames with the coordinates taken as zero (use a clamped root joint).
     pub fn fixed_base_modes(&self, omega: f64) -> Result<(Vec<f64>, faer::Mat<f64>), SolverError> {
-        crate::analysis::fixed_base_modes(&self.sys.model, &self.state.frames, self.state.psi, omega, self.cfg.geometric_stiffness)
+        crate::analysis::fixed_base_modes(&self.sys.model, &self.state.frames, self.state.psi, self.state.pitch, omega, self.cfg.geometric_stiffness)
             .map_err(|e| SolverError::param("modal analysis", e))
     }
 
     /// Every input finite; no force at a station index beyond `load_stations` (it would act nowhere).
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), SolverError> {
-        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in)] {
+        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in), ("pitch", inputs.pitch)] {
             if !v.is_finite() {
                 return Err(SolverError::param(name, format!("input {v} is not finite")));
             }
@@ -261,7 +262,22 @@ impl Scene {
             return Err(SolverError::param("initial inputs", "can only be set before the first step"));
         }
         self.check_inputs(inputs)?;
-        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate };
+        // The blade starts at the initial pitch: its frames turned about their own x3 axis (the blade
+        // axis, so that the frame origins stay), at rest relative to the hub.
+        if inputs.pitch != self.state.pitch {
+            if self.state.z.iter().chain(self.state.zd.iter()).any(|v| *v != 0.0) {
+                return Err(SolverError::param("pitch", "an initial pitch needs the blade undeformed and at rest"));
+            }
+            let turn = rodrigues(&Vector3::new(0.0, 0.0, inputs.pitch - self.state.pitch));
+            for f in self.state.frames.iter_mut() {
+                f.r *= turn;
+                // ω and α are moving-frame components.
+                f.omega = turn.transpose() * f.omega;
+                f.alpha = turn.transpose() * f.alpha;
+            }
+            self.state.pitch = inputs.pitch;
+        }
+        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate, pitch_end: inputs.pitch };
         self.state.f_ext = si.f_ext;
         self.state.root_torque = si.root_torque;
         self.sys.initialize(&mut self.state, &si)
@@ -318,6 +334,7 @@ impl Scene {
         let driven = self.cfg.root_joint == RootJoint::PrescribedSpeed;
         let rate0 = self.state.psi_rate;
         let rate1 = if driven { inputs.rotor_speed_in } else { 0.0 };
+        let pitch0 = self.state.pitch;
         let _ = dt;
         let mut s = self.state.clone();
         let (mut iters, mut updates) = (0, 0);
@@ -330,7 +347,7 @@ impl Scene {
                 t0 + h * (k + 1) as f64 / n as f64
             };
             let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
-            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t) };
+            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t) };
             s = self.substep(&s, t_end, &si, 0)?;
             iters += s.iterations;
             updates += s.updates;
@@ -402,9 +419,9 @@ impl Scene {
             match row {
                 Row::RootOnHub { k, .. } => {
                     force[*k] = s.lam[i];
-                    moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi);
+                    moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi, s.pitch);
                 }
-                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi),
+                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi, s.pitch),
                 _ => {}
             }
         }

@@ -48,9 +48,13 @@ pub struct PointLoad {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepInputs {
     pub f_ext: Vector3<f64>,
+    /// Fixed-frame forces at the load stations (`System::stations`, same order; the rest unused).
+    pub f_station: [[f64; 3]; crate::scene::config::MAX_STATIONS],
     pub root_torque: f64,
     /// Prescribed hub angular velocity about x̄1 at the end of the step, rad/s.
     pub hub_rate_end: f64,
+    /// Prescribed pitch about the root's x3 axis at the end of the step, rad.
+    pub pitch_end: f64,
 }
 
 /// The complete dynamic state (a plain value: cloning it is an FMU state).
@@ -65,6 +69,8 @@ pub struct State {
     /// Prescribed hub angle ψ about x̄1 and its rate (root joints 2 and 3).
     pub psi: f64,
     pub psi_rate: f64,
+    /// Prescribed pitch of the root about its x3 axis (input `pitch`), rad.
+    pub pitch: f64,
     pub work_ext: f64,
     pub work_damp: f64,
     pub power_ext: f64,
@@ -90,13 +96,13 @@ impl State {
         for x in [&self.z, &self.zd, &self.zdd, &self.lam] {
             v.extend_from_slice(x);
         }
-        v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque]);
+        v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
         v
     }
 
     /// Inverse of `to_vec`, checked against the expected dimensions.
     pub fn from_vec(v: &[f64], frames: usize, n: usize, nc: usize) -> Result<State, String> {
-        let want = 4 + 24 * frames + 3 * n + nc + 15;
+        let want = 4 + 24 * frames + 3 * n + nc + 16;
         if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 {
             return Err(format!("state has {} numbers for dimensions {:?}; this model needs {want}", v.len(), v.get(1..4)));
         }
@@ -112,7 +118,7 @@ impl State {
             fr.push(Frame { xc: v3(0), vc: v3(3), ac: v3(6), r: nalgebra::Matrix3::from_column_slice(&x[9..18]), omega: v3(18), alpha: v3(21) });
         }
         let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
-        let s = take(15);
+        let s = take(16);
         Ok(State {
             t: v[0],
             frames: fr,
@@ -133,6 +139,7 @@ impl State {
             gap: s[10],
             f_ext: Vector3::new(s[11], s[12], s[13]),
             root_torque: s[14],
+            pitch: s[15],
         })
     }
 }
@@ -143,6 +150,8 @@ pub struct System {
     pub model: Model,
     pub settings: Settings,
     pub load_point: PointLoad,
+    /// The load stations (`load_stations`), inner to outer.
+    pub stations: Vec<PointLoad>,
     pub pulse: Option<SceneLoad>,
     mats: Vec<BodyMatrices>,
     kkt: Option<SparseKkt>,
@@ -152,10 +161,10 @@ pub struct System {
 }
 
 impl System {
-    pub fn new(model: Model, settings: Settings, load_point: PointLoad, pulse: Option<SceneLoad>) -> Self {
+    pub fn new(model: Model, settings: Settings, load_point: PointLoad, stations: Vec<PointLoad>, pulse: Option<SceneLoad>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
-        let mut sys = System { model, settings, load_point, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -175,7 +184,7 @@ impl System {
         let frames: Vec<Frame> = (0..self.model.bodies.len()).map(|_| Frame::at_rest(Vector3::zeros(), nalgebra::Matrix3::identity())).collect();
         let z = vec![0.0; nd];
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &frames, &z, 0.0);
+            let e = self.model.eval_row(i, &frames, &z, 0.0, 0.0);
             for (end, _) in e.grads.iter() {
                 let Some(end) = end else { continue };
                 let o = self.model.observer(*end);
@@ -209,6 +218,12 @@ impl System {
         let off = self.model.offsets[lp.body];
         let n = self.model.bodies[lp.body].n;
         lp.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
+        for (st, fs) in self.stations.iter().zip(inputs.f_station.iter()) {
+            let fl = frames[st.body].r.transpose() * Vector3::from(*fs);
+            let off = self.model.offsets[st.body];
+            let n = self.model.bodies[st.body].n;
+            st.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
+        }
         if inputs.root_torque != 0.0 {
             let m = frames[0].r.transpose() * Vector3::new(inputs.root_torque, 0.0, 0.0);
             let n0 = self.model.bodies[0].n;
@@ -240,6 +255,11 @@ impl System {
         let m = self.motion(lp.body, &lp.observer, lp.s3, s);
         let (_, v, _) = fr.point_kinematics(&m);
         let mut p_ext = force.dot(&v);
+        for (st, fs) in self.stations.iter().zip(inputs.f_station.iter()) {
+            let m = self.motion(st.body, &st.observer, st.s3, s);
+            let (_, v, _) = s.frames[st.body].point_kinematics(&m);
+            p_ext += Vector3::from(*fs).dot(&v);
+        }
         if inputs.root_torque != 0.0 {
             let b = &self.model.bodies[0];
             let ma = self.motion(0, &b.node_a, 0.0, s);
@@ -311,7 +331,7 @@ impl System {
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi);
+            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi, s.pitch);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst = worst.max(e.value.abs() * scale);
             r[nd + i] = -cs * e.value;
@@ -453,6 +473,7 @@ impl System {
         }
         s.psi = s0.psi + 0.5 * (s0.psi_rate + inputs.hub_rate_end) * dt;
         s.psi_rate = inputs.hub_rate_end;
+        s.pitch = inputs.pitch_end;
         let nd = self.model.n_dof();
         let tol = self.settings.newton_tol;
         let len = self.settings.length;

@@ -5,9 +5,6 @@
 //! `cargo run --release --example static_tip -- root_joint=2 load_radius=29.12 fx=1000 fy=0 fz=0`
 //! prints `ux uy uz` (m, fixed frame) on its last line.
 
-use faer::Mat;
-use faer::linalg::solvers::Solve;
-use flexblade::analysis::{constraint_jacobian, null_space};
 use flexblade::scene::{RootJoint, Scene, SceneConfig};
 
 fn main() {
@@ -28,31 +25,6 @@ fn main() {
         }
     }
     let scene = Scene::new(&cfg).expect("scene");
-    let sys = scene.system();
-    let model = &sys.model;
-    let st = scene.state();
-    let n = model.n_dof();
-    let z = null_space(&constraint_jacobian(model, &st.frames, &st.z, st.psi, st.pitch));
-    let mut k = Mat::<f64>::zeros(n, n);
-    for (i, b) in model.bodies.iter().enumerate() {
-        let off = model.offsets[i];
-        b.ke.for_each(|r, c, v| k[(off + r, off + c)] += v);
-    }
-    // Consistent nodal load of the point force (frames are aligned with the fixed frame at t = 0).
-    let lp = &sys.load_point;
-    let mut fv = Mat::<f64>::zeros(n, 1);
-    let mut g = vec![0.0; model.bodies[lp.body].n];
-    lp.observer.add_transpose(&[f[0], f[1], f[2], 0.0, 0.0, 0.0], &mut g);
-    let rt = st.frames[lp.body].r.transpose();
-    assert!((rt - nalgebra::Matrix3::identity()).norm() < 1e-12, "azimuth0 must be 0 here");
-    for (j, v) in g.iter().enumerate() {
-        fv[(model.offsets[lp.body] + j, 0)] = *v;
-    }
-    let kr = z.transpose() * &k * &z;
-    let fr = z.transpose() * &fv;
-    let q = kr.partial_piv_lu().solve(&fr);
-    let y = &z * &q;
-    let last = model.bodies.len() - 1;
-    let tip = model.offsets[last] + model.bodies[last].n - 6;
-    println!("{:.12e} {:.12e} {:.12e}", y[(tip, 0)], y[(tip + 1, 0)], y[(tip + 2, 0)]);
+    let u = scene.linear_static_tip(f).expect("linear static tip");
+    println!("{:.12e} {:.12e} {:.12e}", u[0], u[1], u[2]);
 }

@@ -6,9 +6,6 @@
 //! over the stations (superposition). The damped transient of the blade under all station forces at
 //! once must settle on that sum.
 
-use faer::Mat;
-use faer::linalg::solvers::Solve;
-use flexblade::analysis::{constraint_jacobian, null_space};
 use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig};
 use nalgebra::Vector3;
 
@@ -19,29 +16,7 @@ fn clamped() -> SceneConfig {
 /// Linear static tip displacement (fixed frame) under force `f` at radius `r`, through the scene's
 /// `load_radius` point load (not the station code).
 fn static_tip(r: f64, f: [f64; 3]) -> Vector3<f64> {
-    let scene = Scene::new(&SceneConfig { load_radius: r, ..clamped() }).unwrap();
-    let sys = scene.system();
-    let model = &sys.model;
-    let st = scene.state();
-    let n = model.n_dof();
-    let z = null_space(&constraint_jacobian(model, &st.frames, &st.z, st.psi, st.pitch));
-    let mut k = Mat::<f64>::zeros(n, n);
-    for (i, b) in model.bodies.iter().enumerate() {
-        let off = model.offsets[i];
-        b.ke.for_each(|r, c, v| k[(off + r, off + c)] += v);
-    }
-    let lp = &sys.load_point;
-    let mut g = vec![0.0; model.bodies[lp.body].n];
-    lp.observer.add_transpose(&[f[0], f[1], f[2], 0.0, 0.0, 0.0], &mut g);
-    let mut fv = Mat::<f64>::zeros(n, 1);
-    for (j, v) in g.iter().enumerate() {
-        fv[(model.offsets[lp.body] + j, 0)] = *v;
-    }
-    let q = (z.transpose() * &k * &z).partial_piv_lu().solve(&(z.transpose() * &fv));
-    let y = &z * &q;
-    let last = model.bodies.len() - 1;
-    let tip = model.offsets[last] + model.bodies[last].n - 6;
-    Vector3::new(y[(tip, 0)], y[(tip + 1, 0)], y[(tip + 2, 0)])
+    Scene::new(&SceneConfig { load_radius: r, ..clamped() }).unwrap().linear_static_tip(f).unwrap()
 }
 
 #[test]

@@ -218,6 +218,42 @@ impl Scene {
     pub fn state(&self) -> &State {
         &self.state
     }
+
+    /// Linear static tip displacement (fixed frame, m) under a fixed-frame force `f` (N) at the load
+    /// point, from the assembled model as it stands: Zᵀ Ke Z q = Zᵀ f, y = Z q, Z the null space of the
+    /// constraint gradient. The independent reference of the input tests; needs the full FE model
+    /// (FE coordinates) with the frames aligned with the fixed frame (a blade at rest, azimuth 0).
+    pub fn linear_static_tip(&self, f: [f64; 3]) -> Result<Vector3<f64>, SolverError> {
+        use faer::linalg::solvers::Solve;
+        let model = &self.sys.model;
+        let st = &self.state;
+        if model.bodies.iter().any(|b| b.basis.is_some()) {
+            return Err(SolverError::param("reduction", "the linear static tip needs the full FE model"));
+        }
+        if st.frames.iter().any(|fr| (fr.r - nalgebra::Matrix3::identity()).norm() > 1e-12) {
+            return Err(SolverError::param("azimuth0", "the linear static tip needs the frames aligned with the fixed frame"));
+        }
+        let n = model.n_dof();
+        let z = crate::analysis::null_space(&crate::analysis::constraint_jacobian(model, &st.frames, &st.z, st.psi, st.pitch));
+        let mut k = faer::Mat::<f64>::zeros(n, n);
+        for (i, b) in model.bodies.iter().enumerate() {
+            let off = model.offsets[i];
+            b.ke.for_each(|r, c, v| k[(off + r, off + c)] += v);
+        }
+        // Consistent nodal load of the point force.
+        let lp = &self.sys.load_point;
+        let mut g = vec![0.0; model.bodies[lp.body].n];
+        lp.observer.add_transpose(&[f[0], f[1], f[2], 0.0, 0.0, 0.0], &mut g);
+        let mut fv = faer::Mat::<f64>::zeros(n, 1);
+        for (j, v) in g.iter().enumerate() {
+            fv[(model.offsets[lp.body] + j, 0)] = *v;
+        }
+        let q = (z.transpose() * &k * &z).partial_piv_lu().solve(&(z.transpose() * &fv));
+        let y = &z * &q;
+        let last = model.bodies.len() - 1;
+        let tip = model.offsets[last] + model.bodies[last].n - 6;
+        Ok(Vector3::new(y[(tip, 0)], y[(tip + 1, 0)], y[(tip + 2, 0)]))
+    }
     pub fn time(&self) -> f64 {
         self.state.t
     }

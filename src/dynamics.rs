@@ -8,6 +8,7 @@ use crate::newmark::Newmark;
 use crate::substructure::{Observer, dot};
 use crate::linsolve::SparseKkt;
 use crate::loads::SceneLoad;
+use faer::reborrow::*;
 use nalgebra::Vector3;
 
 /// Integration and iteration settings.
@@ -156,6 +157,12 @@ pub struct System {
     mats: Vec<BodyMatrices>,
     kkt: Option<SparseKkt>,
     rhs: Vec<f64>,
+    /// Frame-update work storage: FE values of (z, ż, z̈) before and after, and reduced columns.
+    /// Newton increment work vector.
+    dz: Vec<f64>,
+    fe_work: faer::Mat<f64>,
+    fe_out: faer::Mat<f64>,
+    red_work: faer::Mat<f64>,
     /// Scale of the constraint border of K̂.
     cscale: f64,
 }
@@ -164,7 +171,10 @@ impl System {
     pub fn new(model: Model, settings: Settings, load_point: PointLoad, stations: Vec<PointLoad>, pulse: Option<SceneLoad>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };
+        let nf = model.bodies.iter().map(|b| 6 * b.mesh.nodes()).max().unwrap_or(0);
+        let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
+        let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], fe_work, fe_out, red_work, cscale: 1.0 };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -371,6 +381,7 @@ impl System {
         let x = self.solve()?;
         s.zdd.copy_from_slice(&x[..nd]);
         s.lam.copy_from_slice(&x[nd..]);
+        self.give_back(x);
         let (pe, pd) = self.powers(s, inputs);
         s.power_ext = pe;
         s.power_damp = pd;
@@ -382,18 +393,27 @@ impl System {
         self.kkt.as_mut().expect("K̂ storage").factorize().map_err(|e| SolverError::step(0.0, e))
     }
 
-    /// Solves K̂ Δz = r with the last factorization; returns Δz with the multiplier part unscaled.
+    /// Solves K̂ Δz = r with the last factorization; returns Δz with the multiplier part unscaled, in
+    /// the work vector that `give_back` returns.
     fn solve(&mut self) -> Result<Vec<f64>, SolverError> {
         let nd = self.model.n_dof();
-        let mut x = self.rhs.clone();
+        let mut x = std::mem::take(&mut self.dz);
+        x.resize(self.rhs.len(), 0.0);
+        x.copy_from_slice(&self.rhs);
         self.kkt.as_mut().expect("K̂ storage").solve(&mut x);
         for v in x[nd..].iter_mut() {
             *v *= self.cscale;
         }
         if x.iter().any(|v| !v.is_finite()) {
+            self.dz = x;
             return Err(SolverError::step(0.0, "singular iteration matrix"));
         }
         Ok(x)
+    }
+
+    /// Returns the work vector lent out by `solve`.
+    fn give_back(&mut self, dz: Vec<f64>) {
+        self.dz = dz;
     }
 
     /// Frame gap of body k: max(|u_A|, |u_B⊥|, |φ̄3| L_k), m.
@@ -414,22 +434,45 @@ impl System {
     /// stiffness does not see. The exact map would turn the chord lengthening of a linear bending
     /// shape, |u_B⊥|²/2L, into axial strain at every update: with EA/L of order 1e9 N/m that is an
     /// energy injection and an axial ringing of the multipliers that grows as Δt shrinks.
-    fn update_frame(&self, k: usize, s: &mut State, dt: f64) {
+    fn update_frame(&mut self, k: usize, s: &mut State, dt: f64) {
         let b = &self.model.bodies[k];
         let old = s.frames[k];
         let off = self.model.offsets[k];
-        // FE nodal values (y = A w for a reduced body).
-        let (y, yd, ydd) = (b.to_fe(&s.z[off..off + b.n]), b.to_fe(&s.zd[off..off + b.n]), b.to_fe(&s.zdd[off..off + b.n]));
-        let node = |j: usize, s3: f64| {
-            let v3 = |x: &[f64], o: usize| Vector3::new(x[6 * j + o], x[6 * j + o + 1], x[6 * j + o + 2]);
-            NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(&y, 0), xd: v3(&yd, 0), xdd: v3(&ydd, 0), phi: v3(&y, 3), phid: v3(&yd, 3), phidd: v3(&ydd, 3) }
-        };
         let nodes = b.mesh.nodes();
+        let nf = 6 * nodes;
+        let (mut y, mut y2) = (self.fe_work.as_mut().subcols_mut(0, 3).subrows_mut(0, nf), std::mem::replace(&mut self.fe_out, faer::Mat::new()));
+        // FE nodal values of (z, ż, z̈), one column each (y = A w for a reduced body).
+        {
+            let cols = [&s.z[off..off + b.n], &s.zd[off..off + b.n], &s.zdd[off..off + b.n]];
+            match &b.basis {
+                Some(basis) => {
+                    let mut w = self.red_work.as_mut().subrows_mut(0, b.n);
+                    for (c, x) in cols.iter().enumerate() {
+                        for (i, v) in x.iter().enumerate() {
+                            w[(i, c)] = *v;
+                        }
+                    }
+                    faer::linalg::matmul::matmul(y.rb_mut(), faer::Accum::Replace, basis.a.as_ref(), w.rb(), 1.0, faer::Par::Seq);
+                }
+                None => {
+                    for (c, x) in cols.iter().enumerate() {
+                        for (i, v) in x.iter().enumerate() {
+                            y[(i, c)] = *v;
+                        }
+                    }
+                }
+            }
+        }
+        let y = y.rb();
+        let node = |j: usize, s3: f64| {
+            let v3 = |c: usize, o: usize| Vector3::new(y[(6 * j + o, c)], y[(6 * j + o + 1, c)], y[(6 * j + o + 2, c)]);
+            NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(0, 0), xd: v3(1, 0), xdd: v3(2, 0), phi: v3(0, 3), phid: v3(1, 3), phidd: v3(2, 3) }
+        };
         let rates = if self.settings.paper_frame_rates { FrameRates::NodeAccelerations } else { FrameRates::StepDifferences { dt } };
         let new = old.updated(&node(0, 0.0), &node(nodes - 1, b.length), rates);
         let dtheta = spurrier(&(old.r.transpose() * new.r));
         let shift = node(0, 0.0).x;
-        let (mut y2, mut yd2, mut ydd2) = (y.clone(), yd.clone(), ydd.clone());
+        let mut y2v = y2.as_mut().subrows_mut(0, nf);
         for j in 0..nodes {
             let s3 = b.mesh.node_s3(j);
             let m = node(j, s3);
@@ -440,19 +483,37 @@ impl System {
             let u = m.x - sv - shift - dtheta.cross(&sv);
             let phi = m.phi - dtheta;
             for c in 0..3 {
-                y2[6 * j + c] = u[c];
-                yd2[6 * j + c] = m2.xd[c];
-                ydd2[6 * j + c] = m2.xdd[c];
-                y2[6 * j + 3 + c] = phi[c];
-                yd2[6 * j + 3 + c] = m2.phid[c];
-                ydd2[6 * j + 3 + c] = m2.phidd[c];
+                y2v[(6 * j + c, 0)] = u[c];
+                y2v[(6 * j + c, 1)] = m2.xd[c];
+                y2v[(6 * j + c, 2)] = m2.xdd[c];
+                y2v[(6 * j + 3 + c, 0)] = phi[c];
+                y2v[(6 * j + 3 + c, 1)] = m2.phid[c];
+                y2v[(6 * j + 3 + c, 2)] = m2.phidd[c];
             }
         }
         // Back to the body's coordinates; for a reduced body the M-orthogonal projection that keeps the
         // joined nodes exact (exact for a complete basis).
-        b.from_fe(&y2, &mut s.z[off..off + b.n]);
-        b.from_fe(&yd2, &mut s.zd[off..off + b.n]);
-        b.from_fe(&ydd2, &mut s.zdd[off..off + b.n]);
+        let y2r = y2v.rb();
+        let outs = [&mut s.z[off..off + b.n], &mut s.zd[off..off + b.n], &mut s.zdd[off..off + b.n]];
+        match &b.basis {
+            Some(basis) => {
+                let mut w = self.red_work.as_mut().subrows_mut(0, b.n);
+                faer::linalg::matmul::matmul(w.rb_mut(), faer::Accum::Replace, basis.projector.as_ref(), y2r, 1.0, faer::Par::Seq);
+                for (c, x) in outs.into_iter().enumerate() {
+                    for (i, v) in x.iter_mut().enumerate() {
+                        *v = w[(i, c)];
+                    }
+                }
+            }
+            None => {
+                for (c, x) in outs.into_iter().enumerate() {
+                    for (i, v) in x.iter_mut().enumerate() {
+                        *v = y2r[(i, c)];
+                    }
+                }
+            }
+        }
+        self.fe_out = y2;
         s.frames[k] = new;
     }
 
@@ -483,6 +544,7 @@ impl System {
         let mut prev_dz;
         let mut refactor = true;
         let mut updated_once = false;
+        let every_step = self.settings.update_frames && self.settings.frame_update_tol == 0.0;
         let fail = |t: f64, msg: String| SolverError::step(t, msg);
         loop {
             // Newton iteration with the frames held (Eqs. 39-40).
@@ -500,7 +562,11 @@ impl System {
                 if !phi.is_finite() || self.rhs.iter().any(|v| !v.is_finite()) {
                     return Err(fail(t_end, "the state became non-finite (the step diverged)".into()));
                 }
-                if have_increment && last_dz <= tol && phi <= tol * len {
+                // With updates every step, the frames are first updated after one correction, as in the
+                // paper's Fig. 3 (c-f): converging in the predicted frames would be wasted, since the
+                // updated frames change the equations; convergence is then checked in the updated ones.
+                let first_update = every_step && !updated_once;
+                if have_increment && (first_update || (last_dz <= tol && phi <= tol * len)) {
                     break phi;
                 }
                 if iterations >= self.settings.max_iterations {
@@ -524,6 +590,7 @@ impl System {
                 if have_increment && last_dz > 0.25 * prev_dz {
                     refactor = true;
                 }
+                self.give_back(dz);
                 prev_dz = last_dz;
                 have_increment = true;
                 iterations += 1;

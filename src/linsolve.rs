@@ -7,13 +7,17 @@ use faer::sparse::{SparseColMat, Triplet};
 use faer::linalg::lu::partial_pivoting::{factor as dense_factor, solve as dense_solve};
 use faer::{Conj, Mat, Par};
 
-/// Dense storage for small or dense systems (a reduced model's K̂ is full): faer's partial-pivoting
-/// LU in place, with preallocated permutations and scratch.
+/// Dense storage for small or dense systems (a reduced model's K̂ is full): assembled straight into
+/// column-major storage and factorized there by faer's partial-pivoting LU, with preallocated
+/// permutations and scratch.
 struct DenseLu {
-    /// Rows rounded up to a multiple of 8 and zeroed, so that the SIMD kernels never read
-    /// uninitialized padding (which, when it holds subnormals, slows the factorization several times).
-    lu: Mat<f64>,
-    values: Vec<f64>,
+    /// Column stride: rows rounded up to a multiple of 8, the padding kept zero, so that the SIMD
+    /// kernels never read uninitialized padding (subnormals there slow the factorization several times).
+    ld: usize,
+    /// K̂ while it is assembled, its LU factors after `factorize`.
+    lu: Vec<f64>,
+    /// Index into `lu` of each entry in assembly order.
+    slots: Vec<usize>,
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
 }
@@ -66,7 +70,10 @@ impl SparseKkt {
             dense_factor::lu_in_place_scratch::<usize, f64>(n, n, Par::Seq, Default::default()),
             dense_solve::solve_in_place_scratch::<usize, f64>(n, 1, Par::Seq),
         ]);
-        let dense = use_dense.then(|| DenseLu { lu: Mat::zeros(n.next_multiple_of(8), n), values: vec![0.0; n * n], perm: vec![0; n], perm_inv: vec![0; n] });
+        let dense = use_dense.then(|| {
+            let ld = n.next_multiple_of(8);
+            DenseLu { ld, lu: vec![0.0; ld * n], slots: order.iter().map(|&(i, j)| j * ld + i).collect(), perm: vec![0; n], perm_inv: vec![0; n] }
+        });
         Ok(SparseKkt { n, mat, slots, cursor: 0, symbolic, numeric: NumericLu::new(), mem: MemBuffer::new(req), rhs: Mat::zeros(n, 1), dense })
     }
 
@@ -83,15 +90,20 @@ impl SparseKkt {
 
     /// Starts a refill: every value is zeroed and the next `add` goes to the first slot.
     pub fn begin(&mut self) {
-        self.mat.val_mut().fill(0.0);
+        match self.dense.as_mut() {
+            Some(d) => d.lu.fill(0.0),
+            None => self.mat.val_mut().fill(0.0),
+        }
         self.cursor = 0;
     }
 
     /// Adds the next entry in assembly order.
     #[inline]
     pub fn add(&mut self, v: f64) {
-        let s = self.slots[self.cursor];
-        self.mat.val_mut()[s] += v;
+        match self.dense.as_mut() {
+            Some(d) => d.lu[d.slots[self.cursor]] += v,
+            None => self.mat.val_mut()[self.slots[self.cursor]] += v,
+        }
         self.cursor += 1;
     }
 
@@ -104,20 +116,7 @@ impl SparseKkt {
     pub fn factorize(&mut self) -> Result<(), String> {
         if let Some(d) = self.dense.as_mut() {
             let n = self.n;
-            d.values.iter_mut().for_each(|v| *v = 0.0);
-            let s = self.mat.symbolic();
-            let vals = self.mat.val();
-            for j in 0..n {
-                for (k, &i) in s.row_idx_of_col_raw(j).iter().enumerate() {
-                    d.values[j * n + i] = vals[s.col_range(j).start + k];
-                }
-            }
-            let mut lu = d.lu.as_mut().submatrix_mut(0, 0, n, n);
-            for j in 0..n {
-                for i in 0..n {
-                    lu[(i, j)] = d.values[j * n + i];
-                }
-            }
+            let lu = faer::MatMut::from_column_major_slice_with_stride_mut(&mut d.lu, n, n, d.ld);
             dense_factor::lu_in_place(lu, &mut d.perm, &mut d.perm_inv, Par::Seq, MemStack::new(&mut self.mem), Default::default());
             return Ok(());
         }
@@ -129,18 +128,16 @@ impl SparseKkt {
 
     /// Solves with the last factorization, in place.
     pub fn solve(&mut self, x: &mut [f64]) {
-        for (i, v) in x.iter().enumerate() {
-            self.rhs[(i, 0)] = *v;
-        }
         if let Some(d) = self.dense.as_ref() {
             let n = self.n;
-            let lu = d.lu.as_ref().submatrix(0, 0, n, n);
+            let lu = faer::MatRef::from_column_major_slice_with_stride(&d.lu, n, n, d.ld);
             let perm = faer::perm::PermRef::new_checked(&d.perm, &d.perm_inv, n);
-            dense_solve::solve_in_place_with_conj(lu, lu, perm, Conj::No, self.rhs.as_mut(), Par::Seq, MemStack::new(&mut self.mem));
-            for (i, v) in x.iter_mut().enumerate() {
-                *v = self.rhs[(i, 0)];
-            }
+            let rhs = faer::MatMut::from_column_major_slice_mut(x, n, 1);
+            dense_solve::solve_in_place_with_conj(lu, lu, perm, Conj::No, rhs, Par::Seq, MemStack::new(&mut self.mem));
             return;
+        }
+        for (i, v) in x.iter().enumerate() {
+            self.rhs[(i, 0)] = *v;
         }
         let lu = faer::sparse::linalg::lu::LuRef::new_unchecked(&self.symbolic, &self.numeric);
         lu.solve_in_place_with_conj(Conj::No, self.rhs.as_mut(), Par::Seq, MemStack::new(&mut self.mem));

@@ -6,6 +6,7 @@
 //! pattern (`same_pattern`) combine entry by entry.
 
 use faer::Mat;
+use crate::substructure::dot;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProfileMatrix {
@@ -129,9 +130,7 @@ impl ProfileMatrix {
     pub fn mul_add(&self, c: f64, x: &[f64], y: &mut [f64]) {
         for i in 0..self.n {
             let (a, b) = self.row_range(i);
-            let r = self.row(i);
-            let s: f64 = r.iter().zip(&x[a..b]).map(|(p, q)| p * q).sum();
-            y[i] += c * s;
+            y[i] += c * dot(self.row(i), &x[a..b]);
         }
     }
 
@@ -140,8 +139,7 @@ impl ProfileMatrix {
         let mut acc = 0.0;
         for i in 0..self.n {
             let (a, b) = self.row_range(i);
-            let s: f64 = self.row(i).iter().zip(&y[a..b]).map(|(p, q)| p * q).sum();
-            acc += x[i] * s;
+            acc += x[i] * dot(self.row(i), &y[a..b]);
         }
         acc
     }

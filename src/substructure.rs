@@ -133,6 +133,31 @@ pub struct Substructure {
     pub basis: Option<Box<crate::cms::Basis>>,
 }
 
+/// The mass integrals of a body state (y, ẏ) behind its kinetic energy and momenta (moving components).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Moments {
+    /// ∫ μ (s + u) and ∫ μ u̇.
+    pub mx: Vector3<f64>,
+    pub mud: Vector3<f64>,
+    /// ∫ μ s3 u and ∫ μ s3 u̇.
+    pub svy: Vector3<f64>,
+    pub svyd: Vector3<f64>,
+    /// Q_pq = ∫ μ u_p u_q.
+    pub q: Matrix3<f64>,
+    /// c_pq = ∫ μ (u_p u̇_q − u_q u̇_p) for (p, q) = (1,2), (1,3), (2,3).
+    pub c: [f64; 3],
+    /// ∫ ρ(I1'+I2') φ̇3 and ẏᵀ M ẏ.
+    pub tors_yd: f64,
+    pub m_yd_yd: f64,
+}
+
+impl Moments {
+    /// The same shape at rest (ẏ = 0).
+    pub fn at_rest(&self) -> Moments {
+        Moments { mud: Vector3::zeros(), svyd: Vector3::zeros(), c: [0.0; 3], tors_yd: 0.0, m_yd_yd: 0.0, ..*self }
+    }
+}
+
 /// Index of the pair (p, q), p < q, in `s_sym` / `s_skew`.
 pub const fn pair(p: usize, q: usize) -> usize {
     p + q - 1
@@ -325,8 +350,9 @@ impl Substructure {
         Vector3::new(dot(&self.m0[0], y), dot(&self.m0[1], y), self.first_moment + dot(&self.m0[2], y))
     }
 
-    /// The second moments Q_pq = yᵀ S_pq y = ∫ μ u_p u_q (symmetric; six quadratic forms).
-    fn second_moments(&self, y: &[f64]) -> Matrix3<f64> {
+    /// The mass integrals of a state (y, ẏ) that kinetic energy and momenta are formed from.
+    pub fn moments(&self, y: &[f64], yd: &[f64]) -> Moments {
+        let m3 = |v: &[Vec<f64>; 3], x: &[f64]| Vector3::new(dot(&v[0], x), dot(&v[1], x), dot(&v[2], x));
         let mut q = Matrix3::zeros();
         for p in 0..3 {
             q[(p, p)] = self.s_diag[p].quad(y, y);
@@ -336,71 +362,80 @@ impl Substructure {
             q[(p, r)] = v;
             q[(r, p)] = v;
         }
-        q
-    }
-
-    /// c_pq = yᵀ (S_pq − S_qp) ẏ = ∫ μ (u_p u̇_q − u_q u̇_p) for (p, q) = (1,2), (1,3), (2,3).
-    fn cross_moments(&self, y: &[f64], yd: &[f64]) -> [f64; 3] {
-        std::array::from_fn(|k| self.s_skew[k].quad(y, yd))
+        Moments {
+            mx: self.first_moment_vec(y),
+            mud: m3(&self.m0, yd),
+            svy: m3(&self.sv, y),
+            svyd: m3(&self.sv, yd),
+            q,
+            c: std::array::from_fn(|k| self.s_skew[k].quad(y, yd)),
+            tors_yd: dot(&self.tors, yd),
+            m_yd_yd: self.mass.quad(yd, yd),
+        }
     }
 
     /// Kinetic energy ½ ∫ μ |v|² with v = v_c + ω̃(s+u) + u̇ (Eq. 5), plus the torsional part
     /// ½ ∫ ρ(I1'+I2') (ω3 + φ̇3)², from the invariants alone.
-    pub fn kinetic_energy(&self, vc: &Vector3<f64>, w: &Vector3<f64>, y: &[f64], yd: &[f64]) -> f64 {
-        let mx = self.first_moment_vec(y);
-        let mud = Vector3::new(dot(&self.m0[0], yd), dot(&self.m0[1], yd), dot(&self.m0[2], yd));
+    pub fn kinetic_energy(&self, vc: &Vector3<f64>, w: &Vector3<f64>, m: &Moments) -> f64 {
         let ww = skew(w) * skew(w);
-        let q = self.second_moments(y);
         // ∫ μ |ω × x|² = −∫ μ xᵀ ω̃ω̃ x
         let mut xwwx = ww[(2, 2)] * self.second_moment;
         for p in 0..3 {
-            xwwx += 2.0 * ww[(2, p)] * dot(&self.sv[p], y);
+            xwwx += 2.0 * ww[(2, p)] * m.svy[p];
             for r in 0..3 {
-                xwwx += ww[(p, r)] * q[(p, r)];
+                xwwx += ww[(p, r)] * m.q[(p, r)];
             }
         }
         // ∫ μ (ω × x)·u̇ = ∫ μ u̇ᵀ ω̃ (s + u); the u-part is Σ_{p<q} ω̃_pq ẏᵀ(S_pq − S_qp) y = −Σ ω̃_pq c_pq.
         let wt = skew(w);
-        let c = self.cross_moments(y, yd);
         let mut wxu = 0.0;
         for p in 0..3 {
-            wxu += wt[(p, 2)] * dot(&self.sv[p], yd);
+            wxu += wt[(p, 2)] * m.svyd[p];
         }
         for (p, r) in [(0, 1), (0, 2), (1, 2)] {
-            wxu -= wt[(p, r)] * c[pair(p, r)];
+            wxu -= wt[(p, r)] * m.c[pair(p, r)];
         }
-        let tors = w[2] * w[2] * self.tors_total + 2.0 * w[2] * dot(&self.tors, yd);
-        let v2 = tors + self.mass_total * vc.norm_squared() + 2.0 * vc.dot(&w.cross(&mx)) + 2.0 * vc.dot(&mud) - xwwx + 2.0 * wxu + self.mass.quad(yd, yd);
+        let tors = w[2] * w[2] * self.tors_total + 2.0 * w[2] * m.tors_yd;
+        let v2 = tors + self.mass_total * vc.norm_squared() + 2.0 * vc.dot(&w.cross(&m.mx)) + 2.0 * vc.dot(&m.mud) - xwwx + 2.0 * wxu + m.m_yd_yd;
         0.5 * v2
     }
 
     /// Linear momentum ∫ μ v and angular momentum ∫ μ x × v (plus the torsional ∫ ρ(I1'+I2')(ω3 + φ̇3) e3)
     /// about the frame origin, moving components.
-    pub fn momenta(&self, vc: &Vector3<f64>, w: &Vector3<f64>, y: &[f64], yd: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
-        let mx = self.first_moment_vec(y);
-        let mud = Vector3::new(dot(&self.m0[0], yd), dot(&self.m0[1], yd), dot(&self.m0[2], yd));
-        let p_lin = self.mass_total * vc + w.cross(&mx) + mud;
+    pub fn momenta(&self, vc: &Vector3<f64>, w: &Vector3<f64>, m: &Moments) -> (Vector3<f64>, Vector3<f64>) {
+        let p_lin = self.mass_total * vc + w.cross(&m.mx) + m.mud;
         // J = ∫ μ (|x|² I − x xᵀ), with ∫ μ x xᵀ from the invariants.
-        let svy = Vector3::new(dot(&self.sv[0], y), dot(&self.sv[1], y), dot(&self.sv[2], y));
-        let mut xx = self.second_moments(y);
+        let mut xx = m.q;
         for p in 0..3 {
-            xx[(2, p)] += svy[p];
-            xx[(p, 2)] += svy[p];
+            xx[(2, p)] += m.svy[p];
+            xx[(p, 2)] += m.svy[p];
         }
         xx[(2, 2)] += self.second_moment;
         let j = Matrix3::identity() * xx.trace() - xx;
         // ∫ μ x × u̇ = e3 × ∫ μ s3 u̇ + ∫ μ u × u̇, (u × u̇)_1 = c_23, (u × u̇)_2 = −c_13, (u × u̇)_3 = c_12.
-        let svyd = Vector3::new(dot(&self.sv[0], yd), dot(&self.sv[1], yd), dot(&self.sv[2], yd));
-        let c = self.cross_moments(y, yd);
+        let c = &m.c;
         let uxud = Vector3::new(c[pair(1, 2)], -c[pair(0, 2)], c[pair(0, 1)]);
-        let h = mx.cross(vc) + j * w + Vector3::z().cross(&svyd) + uxud + Vector3::new(0.0, 0.0, self.tors_total * w[2] + dot(&self.tors, yd));
+        let h = m.mx.cross(vc) + j * w + Vector3::z().cross(&m.svyd) + uxud + Vector3::new(0.0, 0.0, self.tors_total * w[2] + m.tors_yd);
         (p_lin, h)
     }
 }
 
+/// Σ a_i b_i over the shorter of the two, with four partial sums so that the compiler can keep the
+/// products in SIMD lanes (a single running sum is a serial dependency chain).
 #[inline]
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
 }
 
 /// Spin matrix ṽ of Eq. 4, ṽ x = v × x.
@@ -451,9 +486,9 @@ mod tests {
         tm.set_lincomb(&[(1.0, &b.mass), (-1.0, &b.s_diag[0]), (-1.0, &b.s_diag[1]), (-1.0, &b.s_diag[2])]);
         let tors = tors + 0.5 * tm.quad(&yd, &yd);
         let (e_q, h_q) = by_quadrature(&b, &t, &vc, &w, &y, &yd);
-        let e = b.kinetic_energy(&vc, &w, &y, &yd) - tors;
+        let e = b.kinetic_energy(&vc, &w, &b.moments(&y, &yd)) - tors;
         assert!((e - e_q).abs() < 1e-10 * e_q, "{e} against {e_q}");
-        let (_, h) = b.momenta(&vc, &w, &y, &yd);
+        let (_, h) = b.momenta(&vc, &w, &b.moments(&y, &yd));
         let h = h - Vector3::new(0.0, 0.0, b.tors_total * w[2] + dot(&b.tors, &yd));
         assert!((h - h_q).norm() < 1e-10 * h_q.norm(), "{h:?} against {h_q:?}");
     }

@@ -466,13 +466,14 @@ impl Scene {
             let f = &s.frames[k];
             let (y, yd) = (m.body_slice(k, &s.z), m.body_slice(k, &s.zd));
             let vl = f.r.transpose() * f.vc;
-            ke += b.kinetic_energy(&vl, &f.omega, y, yd);
+            let mom = b.moments(y, yd);
+            ke += b.kinetic_energy(&vl, &f.omega, &mom);
             se += 0.5 * b.ke.quad(y, y);
-            let (p, h) = b.momenta(&vl, &f.omega, y, yd);
+            let (p, h) = b.momenta(&vl, &f.omega, &mom);
             h1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
             // A rigid spin at 1 rad/s about x̄1 in the current shape: v_c = x̄1 × x̄_c, no elastic rates.
             let e1 = Vector3::x();
-            let (p, h) = b.momenta(&(f.r.transpose() * e1.cross(&f.xc)), &(f.r.transpose() * e1), y, &vec![0.0; y.len()]);
+            let (p, h) = b.momenta(&(f.r.transpose() * e1.cross(&f.xc)), &(f.r.transpose() * e1), &mom.at_rest());
             inertia_x1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
         }
         let (lp, lf) = self.sys.load_point_force(s);

@@ -62,8 +62,12 @@ impl SparseKkt {
                 .collect()
         };
         let symbolic = factorize_symbolic_lu(mat.symbolic(), LuSymbolicParams::default()).map_err(|e| format!("symbolic LU: {e:?}"))?;
-        // Dense LU for small systems (the reduced models): about 3x faster than the sparse path there.
-        let use_dense = n <= 64;
+        // Dense LU for small or dense systems: a reduced model's K̂ is dense blocks plus the border, and
+        // faer's sparse LU pays for a pattern it cannot exploit there. Measured on the Section 5 scene
+        // (30 s, wall time): fixed-fixed 23+39 modes (n = 91, 49 % filled) 0.58 s sparse, 0.18 s dense;
+        // every mode kept (n = 143, 49 %) 1.6 s sparse, 0.46 s dense; the full FE model (n = 143, 12 %)
+        // 0.21 s sparse, 0.37 s dense. Small systems (n <= 64) are faster dense at any fill.
+        let use_dense = n <= 64 || 4 * mat.compute_nnz() >= n * n;
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),

@@ -367,6 +367,15 @@ impl System {
         worst
     }
 
+    /// max |Φ| over the constraint rows at a state (rotation rows scaled by the blade length), m.
+    fn constraint_violation(&self, s: &State) -> f64 {
+        (0..self.model.n_constraints()).fold(0.0, |worst: f64, i| {
+            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi, s.pitch);
+            let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
+            worst.max(e.value.abs() * scale)
+        })
+    }
+
     /// Consistent initial accelerations and multipliers: [M Bᵀ; B 0] [ÿ; λ] = [f − C ẏ − K y; 0].
     pub fn initialize(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
         let nd = self.model.n_dof();
@@ -562,13 +571,6 @@ impl System {
                 if !phi.is_finite() || self.rhs.iter().any(|v| !v.is_finite()) {
                     return Err(fail(t_end, "the state became non-finite (the step diverged)".into()));
                 }
-                // With updates every step, the frames are first updated after one correction, as in the
-                // paper's Fig. 3 (c-f): converging in the predicted frames would be wasted, since the
-                // updated frames change the equations; convergence is then checked in the updated ones.
-                let first_update = every_step && !updated_once;
-                if have_increment && (first_update || (last_dz <= tol && phi <= tol * len)) {
-                    break phi;
-                }
                 if iterations >= self.settings.max_iterations {
                     return Err(fail(t_end, format!("Newton did not converge in {} iterations (last relative increment {last_dz:.3e}, constraint residual {phi:.3e} m)", self.settings.max_iterations)));
                 }
@@ -592,8 +594,26 @@ impl System {
                 }
                 self.give_back(dz);
                 prev_dz = last_dz;
-                have_increment = true;
                 iterations += 1;
+                // With updates every step, the frames are first updated after one correction, as in the
+                // paper's Fig. 3 (c-f): converging in the predicted frames would be wasted, since the
+                // updated frames change the equations; convergence is then checked in the updated ones.
+                if every_step && !updated_once {
+                    break f64::NAN;
+                }
+                // Converged when the increment is small and the corrected state meets the constraints;
+                // only the constraints need evaluating for that (the residual of the equations of
+                // motion enters through the increment).
+                if last_dz <= tol {
+                    let phi = self.constraint_violation(&s);
+                    if !phi.is_finite() {
+                        return Err(fail(t_end, "the state became non-finite (the step diverged)".into()));
+                    }
+                    if phi <= tol * len {
+                        break phi;
+                    }
+                }
+                have_increment = true;
             };
             s.residual = residual;
             // Frame updates (Section 4): every step by default, else when a gap exceeds the tolerance.

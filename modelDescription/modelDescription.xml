@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{b6bb6c1b-a2bf-e5fb-6f7c-c96ee293c7f2}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{5acd8f78-c4d5-e2e8-428b-bf127d732cee}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -185,7 +185,7 @@
     <ScalarVariable name="root.M_edge" valueReference="46" description="Root edgewise bending moment, about the root frame&apos;s x1 axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="47" description="Kinetic energy of the blade" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="47" description="Kinetic energy of the blade (and of the hub, hub_inertia)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="energy.strain" valueReference="48" description="Elastic strain energy, summed over the substructures" causality="output" variability="continuous" initial="calculated">
@@ -197,7 +197,7 @@
     <ScalarVariable name="energy.damping" valueReference="50" description="Energy dissipated by structural damping since t = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.angular_momentum" valueReference="51" description="Angular momentum about x1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.angular_momentum" valueReference="51" description="Angular momentum about x1 (the hub&apos;s included, hub_inertia)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
     <ScalarVariable name="rotor.speed" valueReference="52" description="Rotor speed: hinge rotation rate about x1" causality="output" variability="continuous" initial="calculated">
@@ -293,7 +293,7 @@
     <ScalarVariable name="tolerance" valueReference="82" description="Accuracy asked of modes = &apos;auto&apos;: relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.01" min="0.0" max="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade.inertia_x1" valueReference="83" description="Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master&apos;s interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade.inertia_x1" valueReference="83" description="Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master&apos;s interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass); plus hub_inertia" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="load_stations" valueReference="84" description="Radii of the load stations F_station[i], m from the blade root along the blade: at most 16 numbers, comma or space separated, strictly increasing, each on the blade. Empty: no stations (a nonzero F_station input is then an error)" causality="parameter" variability="fixed" initial="exact">
@@ -445,6 +445,9 @@
     </ScalarVariable>
     <ScalarVariable name="pitch" valueReference="133" description="Pitch of the blade about its own axis (the root x3) at the root joint: the root is held at R_hub * R_x3(pitch). Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial pitch" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub_inertia" valueReference="134" description="Inertia of a rigid hub about x1 that turns with the blade root on the hinge (root_joint = 1 only; an error with the clamped or driven root, whose hub motion is prescribed); included in energy.kinetic, rotor.angular_momentum and blade.inertia_x1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0" min="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -33,6 +33,8 @@ pub struct Settings {
     pub length: f64,
     /// Force scale below which multiplier increments count as absolute, N.
     pub force_scale: f64,
+    /// Inertia J_hub of a rigid hub about x̄1 that turns with the root node (the hinge), kg m².
+    pub hub_inertia: f64,
 }
 
 /// A force applied at a fixed material point of one body.
@@ -144,6 +146,27 @@ impl State {
     }
 }
 
+/// The rotation rows (φ1, φ2, φ3) of body 0's root observer gathered by coordinate, sorted: the
+/// coordinates a hub inertia acts on.
+fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
+    let o = &model.bodies[0].node_a;
+    let mut cols: Vec<(usize, Vector3<f64>)> = Vec::new();
+    for c in 0..3 {
+        for &(j, v) in &o.rows[3 + c] {
+            match cols.iter_mut().find(|(k, _)| *k == j) {
+                Some((_, w)) => w[c] += v,
+                None => {
+                    let mut w = Vector3::zeros();
+                    w[c] = v;
+                    cols.push((j, w));
+                }
+            }
+        }
+    }
+    cols.sort_by_key(|(j, _)| *j);
+    cols
+}
+
 /// The model with its loads and settings, plus reusable work storage.
 #[derive(Debug, Clone)]
 pub struct System {
@@ -158,20 +181,23 @@ pub struct System {
     rhs: Vec<f64>,
     /// Scale of the constraint border of K̂.
     cscale: f64,
+    /// The root node's rotation rows by coordinate of body 0, (j, ∂φ/∂z_j), when there is a hub inertia.
+    hub_columns: Vec<(usize, Vector3<f64>)>,
 }
 
 impl System {
     pub fn new(model: Model, settings: Settings, load_point: PointLoad, stations: Vec<PointLoad>, pulse: Option<SceneLoad>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0 };
+        let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
     }
 
     /// The entries of K̂ in the order `residual` adds them: the body blocks (M, C, K on each body's
-    /// pattern), then for each constraint row its B and Bᵀ entries.
+    /// pattern), then for each constraint row its B and Bᵀ entries, then the hub inertia's block.
     fn pattern_order(&self) -> Vec<(usize, usize)> {
         let nd = self.model.n_dof();
         let mut order = Vec::new();
@@ -197,7 +223,45 @@ impl System {
                 }
             }
         }
+        let off = self.model.offsets[0];
+        for (i, _) in &self.hub_columns {
+            for (j, _) in &self.hub_columns {
+                order.push((off + i, off + j));
+            }
+        }
         order
+    }
+
+    /// The rigid hub on the hinge (`Settings::hub_inertia`). It turns with the root node about x̄1,
+    /// so its moment on the root is −J (ē1 · α_root) ē1, α_root = R (α + ω × φ̇ + φ̈) the root triad's
+    /// angular acceleration (`Frame::point_rotation`); about the other axes the bearing carries it.
+    /// In frame components, with n = Rᵀ ē1, that is the generalized force −J n nᵀ (α + ω × φ̇ + φ̈) on
+    /// the root's φ: a mass J n nᵀ, a gyroscopic term J n (n × ω)ᵀ on φ̇ and the frame's load
+    /// −J n nᵀ α, the d/dt of ∂/∂φ̇ of ½ J (ē1 · R(ω + φ̇))². With `kkt`, adds
+    /// a_m J g gᵀ + a_c J g qᵀ (g = Oᵀ n, q = Oᵀ (n × ω), O the root's rotation rows).
+    fn add_hub_inertia(&self, s: &State, am: f64, ac: f64, r: &mut [f64], kkt: Option<&mut SparseKkt>) {
+        let j_hub = self.settings.hub_inertia;
+        if self.hub_columns.is_empty() {
+            return;
+        }
+        let f = &s.frames[0];
+        let o = &self.model.bodies[0].node_a;
+        let n = f.r.transpose() * Vector3::x();
+        let (zd, zdd) = (self.model.body_slice(0, &s.zd), self.model.body_slice(0, &s.zdd));
+        let acc = n.dot(&(f.alpha + f.omega.cross(&o.rotation(zd)) + o.rotation(zdd)));
+        let off = self.model.offsets[0];
+        for (j, c) in &self.hub_columns {
+            r[off + j] -= j_hub * acc * n.dot(c);
+        }
+        if let Some(kkt) = kkt {
+            let nw = n.cross(&f.omega);
+            for (_, ci) in &self.hub_columns {
+                let gi = j_hub * n.dot(ci);
+                for (_, cj) in &self.hub_columns {
+                    kkt.add(gi * (am * n.dot(cj) + ac * nw.dot(cj)));
+                }
+            }
+        }
     }
 
     fn form_matrices(&mut self, frames: &[Frame]) {
@@ -351,6 +415,7 @@ impl System {
                 }
             }
         }
+        self.add_hub_inertia(s, am, ac, &mut r, assemble.then_some(&mut kkt));
         debug_assert!(!assemble || kkt.complete());
         self.rhs = r;
         self.kkt = Some(kkt);

@@ -185,7 +185,7 @@ OUT_OF_RANGE = [
     ("load_radius", -1.0), ("load_radius", 50.0), ("frame_update_tol", -1e-3), ("mode_cutoff", -1.0),
     ("gravity.x1", float("nan")), ("P0", float("inf")), ("P1", float("nan")), ("Omega_n", float("inf")),
     ("rotor_speed0", float("nan")), ("azimuth0", float("-inf")), ("hub_radius", -1.0), ("blade_length", -0.5),
-    ("tolerance", 0.0), ("tolerance", 1.0),
+    ("tolerance", 0.0), ("tolerance", 1.0), ("hub_inertia", -1.0), ("hub_inertia", float("nan")),
 ]
 
 
@@ -200,6 +200,15 @@ def test_out_of_range_parameter(fmu_path, name, value):
 def test_every_ranged_parameter_is_covered(md):
     ranged = {v.name for v in md.modelVariables if v.min is not None or v.max is not None}
     assert ranged <= {n for n, _ in OUT_OF_RANGE}
+
+
+@pytest.mark.parametrize("joint", [2, 3])
+def test_hub_inertia_needs_the_hinge(fmu_path, joint):
+    # A clamped or driven hub moves as prescribed: an inertia there would act on nothing.
+    log = Log()
+    with pytest.raises(FMICallException):
+        simulate_fmu(fmu_path, stop_time=0.1, output_interval=0.02, start_values={"hub_inertia": 1e6, "root_joint": joint}, logger=log)
+    log.assert_error_mentions("'hub_inertia'", "root_joint = 1")
 
 
 def test_invalid_mode_request_is_an_error(fmu_path):

@@ -10,6 +10,9 @@ References, independent of the master:
 - with a hub inertia J_hub = 3 I_b (and no generator) the rotor's angular momentum J_hub Ω + Σ H1_i
   is the time integral of the applied torques, the same as three single blades on the hinge have
   (the Section 5 load's torque barely depends on the motion), and Ω is half as large;
+- the single blade with a hub: three blades on J_hub = 3 I_b are three copies of one hinged blade
+  carrying a third of the hub, `hub_inertia` = I_b, where the FMU integrates blade and hub together;
+  the master's error is of the communication step's order, so it must shrink with it;
 - gravity: at a slow prescribed speed the blade's torque on the hub about x̄1 is its weight's moment,
   1P with amplitude g ∫ μ r dr, the first mass moment computed here from resources/paper_blade.csv
   the way the model discretises it (20 equal elements, μ at each element's midpoint by linear
@@ -71,6 +74,31 @@ def test_a_hub_inertia_keeps_the_angular_momentum(fmu_path):
           f"blade's {w_single / 2:.6f} ({r['omega'][-1] / (w_single / 2) - 1:+.1e})")
     assert abs(h / (3 * h_single) - 1) < 1e-3
     assert abs(r["omega"][-1] / (w_single / 2) - 1) < 1e-2
+
+
+def test_three_blades_on_a_hub_turn_as_one_blade_with_a_third_of_it(fmu_path):
+    # With a hub the rotor speed is a state of the master (backward Euler, Ω_{n+1} = Ω_n + Δt Ω̇_{n+1})
+    # and of the single blade's FMU (Newmark, γ = 0.58): both first order, so the difference is of order
+    # (1 − γ) Δt Ω̇, largest where Ω̇ is (t ≈ 5 s), and halves with the step (measured ratio 0.502). At
+    # 10 s, where the speed-up torque and Ω̇ are zero again, it is far smaller.
+    ib = single_blade(fmu_path, 0.02, 0.02, what="blade.inertia_x1")[0]
+    diffs, ends = [], []
+    for dt in (0.02, 0.01):
+        ref = single_blade(fmu_path, 10.0, dt, params={"hub_inertia": ib})
+        r = run_rotor(fmu_path, 10.0, dt, j_hub=3 * ib)
+        assert np.allclose(r["t"][-1], 10.0)
+        end = abs(r["omega"][-1] / ref[-1] - 1)
+        worst = np.max(np.abs(r["omega"] - ref)) / ref[-1]
+        print(f"J_hub = 3 I_b, dt = {dt} s: rotor speed at 10 s {r['omega'][-1]:.8f} rad/s, single blade with "
+              f"hub_inertia = I_b {ref[-1]:.8f} rad/s ({end:.1e}); largest difference over 0-10 s {worst:.2e} of it")
+        assert end < 1e-2
+        diffs.append(worst)
+        ends.append(end)
+    # The hub really slows the rotor: the same load spins the blade alone twice as fast.
+    alone = single_blade(fmu_path, 10.0, 0.02)[-1]
+    assert abs(alone / ref[-1] / 2 - 1) < 1e-2, f"blade alone {alone}, with the hub {ref[-1]}"
+    assert diffs[1] < 0.55 * diffs[0], f"the difference does not halve with the step: {diffs}"
+    assert ends[1] < 0.5 * ends[0], f"the difference at 10 s does not shrink with the step: {ends}"
 
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]

@@ -375,11 +375,11 @@ pub static VARIABLES: &[Variable] = &[
     var("root.M3", 44, NM, Range::ANY, "Moment the blade exerts on the hub about the root point, fixed-frame x3", output!(o => o.root_moment[2])),
     var("root.M_flap", 45, NM, Range::ANY, "Root flapwise bending moment, about the root frame's x2 axis", output!(o => o.root_m_flap)),
     var("root.M_edge", 46, NM, Range::ANY, "Root edgewise bending moment, about the root frame's x1 axis", output!(o => o.root_m_edge)),
-    var("energy.kinetic", 47, J, Range::ANY, "Kinetic energy of the blade", output!(o => o.kinetic_energy)),
+    var("energy.kinetic", 47, J, Range::ANY, "Kinetic energy of the blade (and of the hub, hub_inertia)", output!(o => o.kinetic_energy)),
     var("energy.strain", 48, J, Range::ANY, "Elastic strain energy, summed over the substructures", output!(o => o.strain_energy)),
     var("work.external", 49, J, Range::ANY, "Work done by the external loads since t = 0", output!(o => o.external_work)),
     var("energy.damping", 50, J, Range::ANY, "Energy dissipated by structural damping since t = 0", output!(o => o.damping_work)),
-    var("rotor.angular_momentum", 51, Some("N.m.s"), Range::ANY, "Angular momentum about x1", output!(o => o.angular_momentum)),
+    var("rotor.angular_momentum", 51, Some("N.m.s"), Range::ANY, "Angular momentum about x1 (the hub's included, hub_inertia)", output!(o => o.angular_momentum)),
     var("rotor.speed", 52, RADS, Range::ANY, "Rotor speed: hinge rotation rate about x1", output!(o => o.rotor_speed)),
     var("rotor.azimuth", 53, RAD, Range::ANY, "Rotor azimuth: hinge angle about x1, unwrapped", output!(o => o.rotor_azimuth)),
     var("frame1.theta1", 54, RAD, Range::ANY, "Rotation pseudovector of the innermost moving frame, component 1", output!(o => frame(o, 0).theta[0])),
@@ -414,7 +414,7 @@ pub static VARIABLES: &[Variable] = &[
     var("blade_length", 81, M, Range::at_least(0.0), "Blade length for OpenFAST blade files given without a BeamDyn primary file; 0 = from the files", real!(cfg.blade_length)),
     var("tolerance", 82, NONE, Range::open(0.0, 1.0), "Accuracy asked of modes = 'auto': relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)", real!(cfg.tolerance)),
     // ---- the three-blade rotor (issue 6, section 3) ----
-    var("blade.inertia_x1", 83, Some("kg.m2"), Range::ANY, "Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master's interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass)", output!(o => o.inertia_x1)),
+    var("blade.inertia_x1", 83, Some("kg.m2"), Range::ANY, "Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master's interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass); plus hub_inertia", output!(o => o.inertia_x1)),
     // ---- loads from an aerodynamic code (issue 6): load stations ----
     var("load_stations", 84, NONE, Range::ANY, "Radii of the load stations F_station[i], m from the blade root along the blade: at most 16 numbers, comma or space separated, strictly increasing, each on the blade. Empty: no stations (a nonzero F_station input is then an error)", string!(cfg.load_stations)),
     var("F_station[1].x1", 85, N, Range::ANY, "Point force at load station 1 (radius 1 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[0][0])),
@@ -466,6 +466,8 @@ pub static VARIABLES: &[Variable] = &[
     var("F_station[16].x2", 131, N, Range::ANY, "Point force at load station 16, fixed-frame x2 component", input!(f_station[15][1])),
     var("F_station[16].x3", 132, N, Range::ANY, "Point force at load station 16, fixed-frame x3 component", input!(f_station[15][2])),
     var("pitch", 133, RAD, Range::ANY, "Pitch of the blade about its own axis (the root x3) at the root joint: the root is held at R_hub * R_x3(pitch). Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial pitch", input!(pitch)),
+    // ---- a hub inertia on the hinge (issue 6, section 3) ----
+    var("hub_inertia", 134, Some("kg.m2"), Range::at_least(0.0), "Inertia of a rigid hub about x1 that turns with the blade root on the hinge (root_joint = 1 only; an error with the clamped or driven root, whose hub motion is prescribed); included in energy.kinetic, rotor.angular_momentum and blade.inertia_x1", real!(cfg.hub_inertia)),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

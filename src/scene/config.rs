@@ -141,6 +141,11 @@ pub struct SceneConfig {
     /// Blade length for OpenFAST blade files given without a BeamDyn primary file, m; 0 = from the
     /// files. (default: 0)
     pub blade_length: f64,
+    /// Inertia J_hub of a rigid hub about x̄1, kg m², ≥ 0: on the hinge it turns with the blade root
+    /// (its kinetic energy ½ J_hub (ē1 · ω_root)² acts on the root node's rotation). Only with the
+    /// hinge root joint: a clamped or driven hub's motion is prescribed, so its inertia would do
+    /// nothing. (default: 0)
+    pub hub_inertia: f64,
 }
 
 impl Default for SceneConfig {
@@ -176,6 +181,7 @@ impl Default for SceneConfig {
             skip_torsion_modes: false,
             hub_radius: 0.0,
             blade_length: 0.0,
+            hub_inertia: 0.0,
         }
     }
 }
@@ -261,6 +267,16 @@ impl SceneConfig {
         finite("hub_radius", self.hub_radius)?;
         if self.hub_radius < 0.0 {
             return Err(SolverError::param("hub_radius", format!("{} must be >= 0 m", self.hub_radius)));
+        }
+        finite("hub_inertia", self.hub_inertia)?;
+        if self.hub_inertia < 0.0 {
+            return Err(SolverError::param("hub_inertia", format!("{} must be >= 0 kg m2", self.hub_inertia)));
+        }
+        if self.hub_inertia > 0.0 && self.root_joint != RootJoint::Hinge {
+            return Err(SolverError::param(
+                "hub_inertia",
+                format!("{} kg m2 needs the hinge (root_joint = 1): with root_joint = {} the hub's motion is prescribed and its inertia would act on nothing", self.hub_inertia, self.root_joint as i64),
+            ));
         }
         finite("blade_length", self.blade_length)?;
         if self.blade_length < 0.0 {

@@ -161,6 +161,7 @@ impl Scene {
             gravity: Vector3::from(cfg.gravity),
             length,
             force_scale: mass * 1e-3,
+            hub_inertia: cfg.hub_inertia,
         };
 
         // Initial frames: rigidly rotated by azimuth0 and spinning at rotor_speed0 about x̄1.
@@ -199,7 +200,7 @@ impl Scene {
         };
         let mut sys = System::new(model, settings, load_point, stations, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
-        messages.insert(0, format!("flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg, hub radius {hub} m", mass));
+        messages.insert(0, format!("flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg, hub radius {hub} m, hub inertia {} kg m2", mass, cfg.hub_inertia));
         for (k, note) in table.notes.iter().enumerate() {
             messages.insert(1 + k, format!("blade: {note}"));
         }
@@ -475,6 +476,11 @@ impl Scene {
             let (p, h) = b.momenta(&(f.r.transpose() * e1.cross(&f.xc)), &(f.r.transpose() * e1), y, &vec![0.0; y.len()]);
             inertia_x1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
         }
+        // The rigid hub of the hinge turns with the root triad (`System::add_hub_inertia`).
+        let j_hub = self.cfg.hub_inertia;
+        ke += 0.5 * j_hub * wroot[0] * wroot[0];
+        h1 += j_hub * wroot[0];
+        inertia_x1 += j_hub;
         let (lp, lf) = self.sys.load_point_force(s);
         let frames = s.frames.iter().map(|f| FrameOutput { theta: spurrier(&f.r).into(), omega: f.omega.into(), alpha: f.alpha.into() }).collect();
         Outputs {

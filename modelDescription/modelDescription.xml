@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{5acd8f78-c4d5-e2e8-428b-bf127d732cee}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{dabdf083-66f9-ac7c-be8c-014df4cf874a}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.1.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -140,7 +140,7 @@
     <ScalarVariable name="F_ext.x3" valueReference="31" description="External point force at load_radius, fixed-frame x3 component" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="root_torque" valueReference="32" description="Torque on the blade root about +x1 (a generator torque is negative); held over the communication step" causality="input" variability="continuous">
+    <ScalarVariable name="root_torque" valueReference="32" description="Torque on the blade root about +x1, the hub&apos;s x1 when hub.theta turns it (a generator torque is negative); held over the communication step" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="rotor_speed_in" valueReference="33" description="Prescribed rotor speed (root_joint = 3 only), linearly interpolated over the communication step from its previous value" causality="input" variability="continuous">
@@ -197,13 +197,13 @@
     <ScalarVariable name="energy.damping" valueReference="50" description="Energy dissipated by structural damping since t = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.angular_momentum" valueReference="51" description="Angular momentum about x1 (the hub&apos;s included, hub_inertia)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.angular_momentum" valueReference="51" description="Angular momentum about the rotor axis through the hub centre (x1 unless hub.x, hub.theta move it), the hub&apos;s included (hub_inertia)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.speed" valueReference="52" description="Rotor speed: hinge rotation rate about x1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.speed" valueReference="52" description="Rotor speed: the root&apos;s angular velocity about x1 (the hub&apos;s x1 when hub.theta turns it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor.azimuth" valueReference="53" description="Rotor azimuth: hinge angle about x1, unwrapped" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.azimuth" valueReference="53" description="Rotor azimuth: hinge angle about x1 in the hub&apos;s axes, unwrapped" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="frame1.theta1" valueReference="54" description="Rotation pseudovector of the innermost moving frame, component 1" causality="output" variability="continuous" initial="calculated">
@@ -448,6 +448,24 @@
     </ScalarVariable>
     <ScalarVariable name="hub_inertia" valueReference="134" description="Inertia of a rigid hub about x1 that turns with the blade root on the hinge (root_joint = 1 only; an error with the clamped or driven root, whose hub motion is prescribed); included in energy.kinetic, rotor.angular_momentum and blade.inertia_x1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.x1" valueReference="135" description="Prescribed hub centre (the hinge point), fixed-frame x1 component: the root rows hold the blade to it. Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial position (the blade starts there, undeformed)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.x2" valueReference="136" description="Prescribed hub centre, fixed-frame x2 component" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.x3" valueReference="137" description="Prescribed hub centre, fixed-frame x3 component" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.theta1" valueReference="138" description="Prescribed hub rotation vector, fixed-frame component 1: R_hub = exp(theta~) turns the hub (its x1 is the rotor axis) before the azimuth and pitch, so the root is held at R_hub * R_x1(psi) * R_x3(pitch). Interpolated like hub.x1; rotor.speed, rotor.azimuth, rotor.angular_momentum, blade.inertia_x1 and root_torque refer to the turned axis. Not with hub_inertia &gt; 0" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.theta2" valueReference="139" description="Prescribed hub rotation vector, fixed-frame component 2" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub.theta3" valueReference="140" description="Prescribed hub rotation vector, fixed-frame component 3" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

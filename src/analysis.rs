@@ -1,17 +1,17 @@
 //! Modal analysis of the assembled, constrained model: fixed-base frequencies with the stiffness of
 //! Eq. 56, K = Ke + Kg(Ωn) + D(ωn), ωn = [Ωn, 0, 0], in the null space of the constraint gradients.
 
-use crate::assembly::{End, Model};
+use crate::assembly::{End, HubPose, Model};
 use crate::frame::Frame;
 use crate::modal;
 use faer::Mat;
 use nalgebra::Vector3;
 
 /// The constraint gradient B (n_c × n_dof) at frames and coordinates z (Eqs. 16, 19).
-pub fn constraint_jacobian(model: &Model, frames: &[Frame], z: &[f64], psi: f64, pitch: f64) -> Mat<f64> {
+pub fn constraint_jacobian(model: &Model, frames: &[Frame], z: &[f64], hub: &HubPose) -> Mat<f64> {
     let mut b = Mat::zeros(model.n_constraints(), model.n_dof());
     for i in 0..model.n_constraints() {
-        let e = model.eval_row(i, frames, z, psi, pitch);
+        let e = model.eval_row(i, frames, z, hub);
         for (end, g) in e.grads.iter() {
             let Some(End { body, at_b }) = *end else { continue };
             let o = model.observer(End { body, at_b });
@@ -60,9 +60,9 @@ pub fn eq56_matrices(model: &Model, omega: f64, geometric_stiffness: bool) -> (M
 /// Circular frequencies (ascending) and mode shapes (columns, in the model's coordinates, M-orthonormal)
 /// of the constrained model with the Eq. 56 stiffness at rotor speed Ω. The frames give the constraint
 /// geometry (the undeformed configuration with z = 0).
-pub fn fixed_base_modes(model: &Model, frames: &[Frame], psi: f64, pitch: f64, omega: f64, geometric_stiffness: bool) -> Result<(Vec<f64>, Mat<f64>), String> {
+pub fn fixed_base_modes(model: &Model, frames: &[Frame], hub: &HubPose, omega: f64, geometric_stiffness: bool) -> Result<(Vec<f64>, Mat<f64>), String> {
     let z = vec![0.0; model.n_dof()];
-    let b = constraint_jacobian(model, frames, &z, psi, pitch);
+    let b = constraint_jacobian(model, frames, &z, hub);
     let zb = null_space(&b);
     let (k, m) = eq56_matrices(model, omega, geometric_stiffness);
     let kr = zb.transpose() * &k * &zb;

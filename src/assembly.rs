@@ -4,7 +4,30 @@
 use crate::frame::{Frame, rodrigues};
 use crate::profile::ProfileMatrix;
 use crate::substructure::{Observer, Substructure};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
+
+/// The prescribed motion the root rows hold the blade to: the hub centre x̄_hub and the hub rotation
+/// R_hub (fixed components; the inputs `hub.x*`, `hub.theta*`), then, in the hub's axes, the hub angle
+/// ψ about x1 (root joints 2 and 3) and the pitch about the root's x3.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HubPose {
+    pub psi: f64,
+    pub pitch: f64,
+    pub x: Vector3<f64>,
+    pub r: Matrix3<f64>,
+}
+
+impl HubPose {
+    /// The hub at the origin, unrotated, at angle ψ with the given pitch.
+    pub fn fixed(psi: f64, pitch: f64) -> Self {
+        HubPose { psi, pitch, x: Vector3::zeros(), r: Matrix3::identity() }
+    }
+
+    /// The hub's x3 axis turned by ψ about its x1, R_hub (0, −sin ψ, cos ψ), fixed components.
+    fn spin_vector(&self) -> Vector3<f64> {
+        self.r * Vector3::new(0.0, -self.psi.sin(), self.psi.cos())
+    }
+}
 
 /// A boundary node of a substructure: A (s3 = 0) or B (s3 = length).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -18,9 +41,9 @@ pub struct End {
 pub enum Partner {
     /// A body vector n (frame components of the undeformed triad) at a boundary node.
     Body(End, Vector3<f64>),
-    /// A fixed vector of the hub, fixed-frame components.
+    /// A vector of the hub in the hub's axes, R_hub m in fixed components.
     Hub(Vector3<f64>),
-    /// The hub's x3 axis rotated by the prescribed angle ψ about x̄1: (0, −sin ψ, cos ψ).
+    /// The hub's x3 axis rotated by the prescribed angle ψ about the hub's x1: R_hub (0, −sin ψ, cos ψ).
     SpinningHub,
 }
 
@@ -29,13 +52,13 @@ pub enum Partner {
 pub enum Row {
     /// Component k of x̄(a) − x̄(b) (Eq. 16); without b, x̄(a) minus the origin.
     Position { a: End, b: Option<End>, k: usize },
-    /// The blade root on a rigid, massless hub arm of length `arm` from the hub centre at the origin.
-    /// On the hinge (`spinning` false) the hub turns with the root node: component k of
-    /// x̄(a) − arm R*(a) e3, along the root node's own axis (R* = R exp(φ̃) as in the rotation rows;
+    /// The blade root on a rigid, massless hub arm of length `arm` from the hub centre x̄_hub
+    /// (`HubPose`; the origin unless the hub is moved). On the hinge (`spinning` false) the hub turns
+    /// with the root node: component k of x̄(a) − x̄_hub − arm R*(a) e3, along the root node's own axis (R* = R exp(φ̃) as in the rotation rows;
     /// with R* e1 held along x̄1 the root sits at R_x(θ)·(0, 0, arm) for the root's angle θ), and the
     /// φ gradient carries the moment of the multipliers about the hinge. With the hub angle ψ
-    /// prescribed (`spinning`, root joints 2 and 3) the hub point is known: x̄(a) − arm (0, −sin ψ,
-    /// cos ψ), rheonomic like `Partner::SpinningHub` (the R* e3 form there couples the prescribed
+    /// prescribed (`spinning`, root joints 2 and 3) the hub point is known: x̄(a) − x̄_hub − arm R_hub (0,
+    /// −sin ψ, cos ψ), rheonomic like `Partner::SpinningHub` (the R* e3 form there couples the prescribed
     /// rotation into the position rows and lets the multipliers grow). arm = 0 is `Position`
     /// without b. The multipliers are the force the blade exerts on the hub.
     RootOnHub { a: End, k: usize, arm: f64, spinning: bool },
@@ -133,18 +156,18 @@ impl Model {
         }
     }
 
-    fn partner_vector(&self, p: &Partner, frames: &[Frame], z: &[f64], psi: f64) -> Vector3<f64> {
+    fn partner_vector(&self, p: &Partner, frames: &[Frame], z: &[f64], hub: &HubPose) -> Vector3<f64> {
         match p {
             Partner::Body(e, n) => self.node_vector(*e, n, frames, z).1,
-            Partner::Hub(m) => *m,
-            Partner::SpinningHub => Vector3::new(0.0, -psi.sin(), psi.cos()),
+            Partner::Hub(m) => hub.r * m,
+            Partner::SpinningHub => hub.spin_vector(),
         }
     }
 
-    /// Value and gradient of constraint row `i` (Eqs. 16, 19) for frames, coordinates z and hub angle ψ.
-    /// `pitch` turns the root's body vectors of the rows against the hub by −pitch about the body x3,
-    /// so that the root is held at R_hub · R_x3(pitch).
-    pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], psi: f64, pitch: f64) -> RowEval {
+    /// Value and gradient of constraint row `i` (Eqs. 16, 19) for frames, coordinates z and the hub's
+    /// prescribed pose. The pitch turns the root's body vectors of the rows against the hub by −pitch
+    /// about the body x3, so that the root is held at R_hub · R_x(ψ) · R_x3(pitch).
+    pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], hub: &HubPose) -> RowEval {
         match &self.rows[i] {
             Row::Position { a, b, k } => {
                 let mut value = self.node_position(*a, frames, z)[*k];
@@ -161,8 +184,8 @@ impl Model {
                 RowEval { value, grads: [(Some(*a), ga), gb] }
             }
             Row::RootOnHub { a, k, arm, spinning: true } => {
-                let hub = Vector3::new(0.0, -psi.sin(), psi.cos()) * *arm;
-                let value = self.node_position(*a, frames, z)[*k] - hub[*k];
+                let at = hub.x + hub.spin_vector() * *arm;
+                let value = self.node_position(*a, frames, z)[*k] - at[*k];
                 let ra = frames[a.body].r;
                 RowEval { value, grads: [(Some(*a), [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], 0.0, 0.0, 0.0]), (None, [0.0; 6])] }
             }
@@ -170,7 +193,7 @@ impl Model {
                 // δ(R exp(φ̃) e3) ≈ R (δφ × n*) as for the rotation rows, so ∂/∂φ of −arm (R n*)_k
                 // is arm (R [n*]×)_k.
                 let (n, rn) = self.node_vector(*a, &Vector3::z(), frames, z);
-                let value = self.node_position(*a, frames, z)[*k] - arm * rn[*k];
+                let value = self.node_position(*a, frames, z)[*k] - hub.x[*k] - arm * rn[*k];
                 let ra = frames[a.body].r;
                 let cross = nalgebra::Matrix3::new(0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0);
                 let rc = ra * cross;
@@ -180,9 +203,9 @@ impl Model {
             Row::Orientation { a, na, b } => {
                 // Gradients with the spatial spin of the rotated vectors, δ(R exp(φ̃) n) ≈ R (δφ × n*),
                 // exact at φ = 0 and within O(|φ|) otherwise (Newton then converges linearly, fast).
-                let na = &self.root_vector(na, b, pitch);
+                let na = &self.root_vector(na, b, hub.pitch);
                 let (na_star, va) = self.node_vector(*a, na, frames, z);
-                let m = self.partner_vector(b, frames, z, psi);
+                let m = self.partner_vector(b, frames, z, hub);
                 let ca = na_star.cross(&(frames[a.body].r.transpose() * m));
                 let ga = [0.0, 0.0, 0.0, ca[0], ca[1], ca[2]];
                 let gb = match b {
@@ -201,7 +224,7 @@ impl Model {
     /// Moment on the hub about the root point of the multiplier λ of a row against the hub: λ (R* n × m)
     /// for a rotation row; for a hinge root row (force λ e_k on the hub at the root, its φ gradient a
     /// moment on the blade), −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
-    pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], psi: f64, pitch: f64) -> Vector3<f64> {
+    pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], hub: &HubPose) -> Vector3<f64> {
         match &self.rows[i] {
             Row::RootOnHub { a, k, arm, spinning: false } => {
                 let e3 = self.node_vector(*a, &Vector3::z(), frames, z).1;
@@ -210,8 +233,8 @@ impl Model {
                 e3.cross(&ek) * (-arm * lambda)
             }
             Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
-                let va = self.node_vector(*a, &self.root_vector(na, b, pitch), frames, z).1;
-                va.cross(&self.partner_vector(b, frames, z, psi)) * lambda
+                let va = self.node_vector(*a, &self.root_vector(na, b, hub.pitch), frames, z).1;
+                va.cross(&self.partner_vector(b, frames, z, hub)) * lambda
             }
             _ => Vector3::zeros(),
         }

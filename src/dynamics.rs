@@ -1,7 +1,7 @@
 //! One time step of the constrained multibody system: Newmark prediction and Newton iteration
 //! together with the moving-frame updates (Section 4).
 
-use crate::assembly::{BodyMatrices, End, Model};
+use crate::assembly::{BodyMatrices, End, HubPose, Model};
 use crate::error::SolverError;
 use crate::frame::{Frame, FrameRates, NodeMotion, spurrier};
 use crate::newmark::Newmark;
@@ -57,6 +57,9 @@ pub struct StepInputs {
     pub hub_rate_end: f64,
     /// Prescribed pitch about the root's x3 axis at the end of the step, rad.
     pub pitch_end: f64,
+    /// Prescribed hub centre (fixed components, m) and hub rotation vector (rad) at the end of the step.
+    pub hub_x_end: Vector3<f64>,
+    pub hub_theta_end: Vector3<f64>,
 }
 
 /// The complete dynamic state (a plain value: cloning it is an FMU state).
@@ -73,6 +76,9 @@ pub struct State {
     pub psi_rate: f64,
     /// Prescribed pitch of the root about its x3 axis (input `pitch`), rad.
     pub pitch: f64,
+    /// Prescribed hub centre, fixed components, m, and hub rotation vector, rad (inputs `hub.x*`, `hub.theta*`).
+    pub hub_x: Vector3<f64>,
+    pub hub_theta: Vector3<f64>,
     pub work_ext: f64,
     pub work_damp: f64,
     pub power_ext: f64,
@@ -99,12 +105,13 @@ impl State {
             v.extend_from_slice(x);
         }
         v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
+        v.extend(self.hub_x.iter().chain(self.hub_theta.iter()));
         v
     }
 
     /// Inverse of `to_vec`, checked against the expected dimensions.
     pub fn from_vec(v: &[f64], frames: usize, n: usize, nc: usize) -> Result<State, String> {
-        let want = 4 + 24 * frames + 3 * n + nc + 16;
+        let want = 4 + 24 * frames + 3 * n + nc + 22;
         if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 {
             return Err(format!("state has {} numbers for dimensions {:?}; this model needs {want}", v.len(), v.get(1..4)));
         }
@@ -120,7 +127,7 @@ impl State {
             fr.push(Frame { xc: v3(0), vc: v3(3), ac: v3(6), r: nalgebra::Matrix3::from_column_slice(&x[9..18]), omega: v3(18), alpha: v3(21) });
         }
         let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
-        let s = take(16);
+        let s = take(22);
         Ok(State {
             t: v[0],
             frames: fr,
@@ -142,7 +149,14 @@ impl State {
             f_ext: Vector3::new(s[11], s[12], s[13]),
             root_torque: s[14],
             pitch: s[15],
+            hub_x: Vector3::new(s[16], s[17], s[18]),
+            hub_theta: Vector3::new(s[19], s[20], s[21]),
         })
+    }
+
+    /// The pose the root rows hold the blade to (hub centre and rotation, ψ, pitch).
+    pub fn hub_pose(&self) -> HubPose {
+        HubPose { psi: self.psi, pitch: self.pitch, x: self.hub_x, r: crate::frame::rodrigues(&self.hub_theta) }
     }
 }
 
@@ -210,7 +224,7 @@ impl System {
         let frames: Vec<Frame> = (0..self.model.bodies.len()).map(|_| Frame::at_rest(Vector3::zeros(), nalgebra::Matrix3::identity())).collect();
         let z = vec![0.0; nd];
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &frames, &z, 0.0, 0.0);
+            let e = self.model.eval_row(i, &frames, &z, &HubPose::fixed(0.0, 0.0));
             for (end, _) in e.grads.iter() {
                 let Some(end) = end else { continue };
                 let o = self.model.observer(*end);
@@ -289,7 +303,7 @@ impl System {
             st.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
         }
         if inputs.root_torque != 0.0 {
-            let m = frames[0].r.transpose() * Vector3::new(inputs.root_torque, 0.0, 0.0);
+            let m = frames[0].r.transpose() * (crate::frame::rodrigues(&inputs.hub_theta_end) * Vector3::new(inputs.root_torque, 0.0, 0.0));
             let n0 = self.model.bodies[0].n;
             self.model.bodies[0].node_a.add_transpose(&[0.0, 0.0, 0.0, m[0], m[1], m[2]], &mut f[..n0]);
         }
@@ -328,7 +342,7 @@ impl System {
             let b = &self.model.bodies[0];
             let ma = self.motion(0, &b.node_a, 0.0, s);
             let (_, w, _) = s.frames[0].point_rotation(&ma);
-            p_ext += inputs.root_torque * w[0];
+            p_ext += inputs.root_torque * (s.hub_pose().r * Vector3::x()).dot(&w);
         }
         let mut p_damp = 0.0;
         for (k, b) in self.model.bodies.iter().enumerate() {
@@ -394,8 +408,9 @@ impl System {
         self.add_external(s.t, &s.frames, inputs, &mut r[..nd]);
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
+        let hub = s.hub_pose();
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi, s.pitch);
+            let e = self.model.eval_row(i, &s.frames, &s.z, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst = worst.max(e.value.abs() * scale);
             r[nd + i] = -cs * e.value;
@@ -539,6 +554,8 @@ impl System {
         s.psi = s0.psi + 0.5 * (s0.psi_rate + inputs.hub_rate_end) * dt;
         s.psi_rate = inputs.hub_rate_end;
         s.pitch = inputs.pitch_end;
+        s.hub_x = inputs.hub_x_end;
+        s.hub_theta = inputs.hub_theta_end;
         let nd = self.model.n_dof();
         let tol = self.settings.newton_tol;
         let len = self.settings.length;

@@ -359,7 +359,7 @@ pub static VARIABLES: &[Variable] = &[
     var("F_ext.x1", 29, N, Range::ANY, "External point force at load_radius, fixed-frame x1 component, added to the scene load; held over the communication step", input!(f_ext[0])),
     var("F_ext.x2", 30, N, Range::ANY, "External point force at load_radius, fixed-frame x2 component", input!(f_ext[1])),
     var("F_ext.x3", 31, N, Range::ANY, "External point force at load_radius, fixed-frame x3 component", input!(f_ext[2])),
-    var("root_torque", 32, NM, Range::ANY, "Torque on the blade root about +x1 (a generator torque is negative); held over the communication step", input!(root_torque)),
+    var("root_torque", 32, NM, Range::ANY, "Torque on the blade root about +x1, the hub's x1 when hub.theta turns it (a generator torque is negative); held over the communication step", input!(root_torque)),
     var("rotor_speed_in", 33, RADS, Range::ANY, "Prescribed rotor speed (root_joint = 3 only), linearly interpolated over the communication step from its previous value", input!(rotor_speed_in)),
     // ---- outputs ----
     var("tip.x1", 34, M, Range::ANY, "Global tip position, fixed-frame x1", output!(o => o.tip[0])),
@@ -379,9 +379,9 @@ pub static VARIABLES: &[Variable] = &[
     var("energy.strain", 48, J, Range::ANY, "Elastic strain energy, summed over the substructures", output!(o => o.strain_energy)),
     var("work.external", 49, J, Range::ANY, "Work done by the external loads since t = 0", output!(o => o.external_work)),
     var("energy.damping", 50, J, Range::ANY, "Energy dissipated by structural damping since t = 0", output!(o => o.damping_work)),
-    var("rotor.angular_momentum", 51, Some("N.m.s"), Range::ANY, "Angular momentum about x1 (the hub's included, hub_inertia)", output!(o => o.angular_momentum)),
-    var("rotor.speed", 52, RADS, Range::ANY, "Rotor speed: hinge rotation rate about x1", output!(o => o.rotor_speed)),
-    var("rotor.azimuth", 53, RAD, Range::ANY, "Rotor azimuth: hinge angle about x1, unwrapped", output!(o => o.rotor_azimuth)),
+    var("rotor.angular_momentum", 51, Some("N.m.s"), Range::ANY, "Angular momentum about the rotor axis through the hub centre (x1 unless hub.x, hub.theta move it), the hub's included (hub_inertia)", output!(o => o.angular_momentum)),
+    var("rotor.speed", 52, RADS, Range::ANY, "Rotor speed: the root's angular velocity about x1 (the hub's x1 when hub.theta turns it)", output!(o => o.rotor_speed)),
+    var("rotor.azimuth", 53, RAD, Range::ANY, "Rotor azimuth: hinge angle about x1 in the hub's axes, unwrapped", output!(o => o.rotor_azimuth)),
     var("frame1.theta1", 54, RAD, Range::ANY, "Rotation pseudovector of the innermost moving frame, component 1", output!(o => frame(o, 0).theta[0])),
     var("frame1.theta2", 55, RAD, Range::ANY, "Rotation pseudovector of the innermost moving frame, component 2", output!(o => frame(o, 0).theta[1])),
     var("frame1.theta3", 56, RAD, Range::ANY, "Rotation pseudovector of the innermost moving frame, component 3", output!(o => frame(o, 0).theta[2])),
@@ -468,6 +468,13 @@ pub static VARIABLES: &[Variable] = &[
     var("pitch", 133, RAD, Range::ANY, "Pitch of the blade about its own axis (the root x3) at the root joint: the root is held at R_hub * R_x3(pitch). Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial pitch", input!(pitch)),
     // ---- a hub inertia on the hinge (issue 6, section 3) ----
     var("hub_inertia", 134, Some("kg.m2"), Range::at_least(0.0), "Inertia of a rigid hub about x1 that turns with the blade root on the hinge (root_joint = 1 only; an error with the clamped or driven root, whose hub motion is prescribed); included in energy.kinetic, rotor.angular_momentum and blade.inertia_x1", real!(cfg.hub_inertia)),
+    // ---- prescribed hub motion from a tower or nacelle model (issue 6, section 2) ----
+    var("hub.x1", 135, M, Range::ANY, "Prescribed hub centre (the hinge point), fixed-frame x1 component: the root rows hold the blade to it. Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial position (the blade starts there, undeformed)", input!(hub_x[0])),
+    var("hub.x2", 136, M, Range::ANY, "Prescribed hub centre, fixed-frame x2 component", input!(hub_x[1])),
+    var("hub.x3", 137, M, Range::ANY, "Prescribed hub centre, fixed-frame x3 component", input!(hub_x[2])),
+    var("hub.theta1", 138, RAD, Range::ANY, "Prescribed hub rotation vector, fixed-frame component 1: R_hub = exp(theta~) turns the hub (its x1 is the rotor axis) before the azimuth and pitch, so the root is held at R_hub * R_x1(psi) * R_x3(pitch). Interpolated like hub.x1; rotor.speed, rotor.azimuth, rotor.angular_momentum, blade.inertia_x1 and root_torque refer to the turned axis. Not with hub_inertia > 0", input!(hub_theta[0])),
+    var("hub.theta2", 139, RAD, Range::ANY, "Prescribed hub rotation vector, fixed-frame component 2", input!(hub_theta[1])),
+    var("hub.theta3", 140, RAD, Range::ANY, "Prescribed hub rotation vector, fixed-frame component 3", input!(hub_theta[2])),
 ];
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,

@@ -408,4 +408,10 @@ pub struct Inputs {
     /// Pitch of the blade about its own axis (the root's x3) at the root joint, rad, linearly
     /// interpolated over the communication step from its previous value.
     pub pitch: f64,
+    /// Prescribed hub centre (the hinge point; from a tower or nacelle model), fixed components, m,
+    /// linearly interpolated over the communication step like `pitch`.
+    pub hub_x: [f64; 3],
+    /// Prescribed hub rotation vector, fixed components, rad: R_hub = exp(θ̃) turns the hub (its x1
+    /// axis, the rotor axis) before the azimuth and pitch; interpolated like `hub_x`.
+    pub hub_theta: [f64; 3],
 }

@@ -197,6 +197,8 @@ impl Scene {
             f_ext: Vector3::zeros(),
             root_torque: 0.0,
             pitch: 0.0,
+            hub_x: Vector3::zeros(),
+            hub_theta: Vector3::zeros(),
         };
         let mut sys = System::new(model, settings, load_point, stations, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
@@ -235,7 +237,7 @@ impl Scene {
             return Err(SolverError::param("azimuth0", "the linear static tip needs the frames aligned with the fixed frame"));
         }
         let n = model.n_dof();
-        let z = crate::analysis::null_space(&crate::analysis::constraint_jacobian(model, &st.frames, &st.z, st.psi, st.pitch));
+        let z = crate::analysis::null_space(&crate::analysis::constraint_jacobian(model, &st.frames, &st.z, &st.hub_pose()));
         let mut k = faer::Mat::<f64>::zeros(n, n);
         for (i, b) in model.bodies.iter().enumerate() {
             let off = model.offsets[i];
@@ -266,15 +268,21 @@ impl Scene {
     /// Fixed-base circular frequencies and mode shapes with the Eq. 56 stiffness at rotor speed Ω,
     /// in the scene's frames with the coordinates taken as zero (use a clamped root joint).
     pub fn fixed_base_modes(&self, omega: f64) -> Result<(Vec<f64>, faer::Mat<f64>), SolverError> {
-        crate::analysis::fixed_base_modes(&self.sys.model, &self.state.frames, self.state.psi, self.state.pitch, omega, self.cfg.geometric_stiffness)
+        crate::analysis::fixed_base_modes(&self.sys.model, &self.state.frames, &self.state.hub_pose(), omega, self.cfg.geometric_stiffness)
             .map_err(|e| SolverError::param("modal analysis", e))
     }
 
     /// Every input finite; no force at a station index beyond `load_stations` (it would act nowhere).
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), SolverError> {
-        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in), ("pitch", inputs.pitch)] {
+        let hub = [("hub.x1", inputs.hub_x[0]), ("hub.x2", inputs.hub_x[1]), ("hub.x3", inputs.hub_x[2]), ("hub.theta1", inputs.hub_theta[0]), ("hub.theta2", inputs.hub_theta[1]), ("hub.theta3", inputs.hub_theta[2])];
+        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in), ("pitch", inputs.pitch)].into_iter().chain(hub) {
             if !v.is_finite() {
                 return Err(SolverError::param(name, format!("input {v} is not finite")));
+            }
+        }
+        if self.cfg.hub_inertia > 0.0 {
+            if let Some((name, v)) = hub[3..].iter().find(|(_, v)| *v != 0.0) {
+                return Err(SolverError::param(name, format!("input {v} rad turns the hub, which the hub_inertia model does not cover (its axis is the fixed x1); use hub_inertia = 0 with a rotated hub")));
             }
         }
         let used = self.sys.stations.len();
@@ -314,7 +322,25 @@ impl Scene {
             }
             self.state.pitch = inputs.pitch;
         }
-        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate, pitch_end: inputs.pitch };
+        // ... and at the initial hub pose: moved rigidly with the hub (ω, α are moving components
+        // and stay; v_c, a_c and a spin turn with it).
+        let (x1, t1) = (Vector3::from(inputs.hub_x), Vector3::from(inputs.hub_theta));
+        if x1 != self.state.hub_x || t1 != self.state.hub_theta {
+            if self.state.z.iter().chain(self.state.zd.iter()).any(|v| *v != 0.0) {
+                return Err(SolverError::param("hub.x1", "an initial hub pose needs the blade undeformed and at rest"));
+            }
+            let (x0, r0) = (self.state.hub_x, rodrigues(&self.state.hub_theta));
+            let turn = rodrigues(&t1) * r0.transpose();
+            for f in self.state.frames.iter_mut() {
+                f.xc = x1 + turn * (f.xc - x0);
+                f.vc = turn * f.vc;
+                f.ac = turn * f.ac;
+                f.r = turn * f.r;
+            }
+            self.state.hub_x = x1;
+            self.state.hub_theta = t1;
+        }
+        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate, pitch_end: inputs.pitch, hub_x_end: x1, hub_theta_end: t1 };
         self.state.f_ext = si.f_ext;
         self.state.root_torque = si.root_torque;
         self.sys.initialize(&mut self.state, &si)
@@ -372,6 +398,8 @@ impl Scene {
         let rate0 = self.state.psi_rate;
         let rate1 = if driven { inputs.rotor_speed_in } else { 0.0 };
         let pitch0 = self.state.pitch;
+        let (hx0, ht0) = (self.state.hub_x, self.state.hub_theta);
+        let (hx1, ht1) = (Vector3::from(inputs.hub_x), Vector3::from(inputs.hub_theta));
         let _ = dt;
         let mut s = self.state.clone();
         let (mut iters, mut updates) = (0, 0);
@@ -384,7 +412,7 @@ impl Scene {
                 t0 + h * (k + 1) as f64 / n as f64
             };
             let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
-            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t) };
+            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t), hub_x_end: hx0 + (hx1 - hx0) * frac(t), hub_theta_end: ht0 + (ht1 - ht0) * frac(t) };
             s = self.substep(&s, t_end, &si, 0)?;
             iters += s.iterations;
             updates += s.updates;
@@ -427,7 +455,7 @@ impl Scene {
     }
 
     fn update_azimuth(&self, s: &mut State) {
-        let q = self.root_triad(s);
+        let q = s.hub_pose().r.transpose() * self.root_triad(s);
         let e2 = q.column(1);
         let a = e2[2].atan2(e2[1]);
         let prev = s.azimuth;
@@ -452,13 +480,16 @@ impl Scene {
         let d = tip - (root_p + q.column(2) * length);
         let mut force = Vector3::zeros();
         let mut moment = Vector3::zeros();
+        let pose = s.hub_pose();
+        // The rotor axis: the hub's x1, through the hub centre.
+        let axis = pose.r * Vector3::x();
         for (i, row) in m.rows.iter().enumerate() {
             match row {
                 Row::RootOnHub { k, .. } => {
                     force[*k] = s.lam[i];
-                    moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi, s.pitch);
+                    moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, &pose);
                 }
-                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, s.psi, s.pitch),
+                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, &pose),
                 _ => {}
             }
         }
@@ -470,16 +501,18 @@ impl Scene {
             ke += b.kinetic_energy(&vl, &f.omega, y, yd);
             se += 0.5 * b.ke.quad(y, y);
             let (p, h) = b.momenta(&vl, &f.omega, y, yd);
-            h1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
-            // A rigid spin at 1 rad/s about x̄1 in the current shape: v_c = x̄1 × x̄_c, no elastic rates.
-            let e1 = Vector3::x();
-            let (p, h) = b.momenta(&(f.r.transpose() * e1.cross(&f.xc)), &(f.r.transpose() * e1), y, &vec![0.0; y.len()]);
-            inertia_x1 += (f.xc.cross(&(f.r * p)) + f.r * h)[0];
+            let arm = f.xc - pose.x;
+            h1 += axis.dot(&(arm.cross(&(f.r * p)) + f.r * h));
+            // A rigid spin at 1 rad/s about the rotor axis in the current shape: v_c = ē × (x̄_c − x̄_hub),
+            // no elastic rates.
+            let (p, h) = b.momenta(&(f.r.transpose() * axis.cross(&arm)), &(f.r.transpose() * axis), y, &vec![0.0; y.len()]);
+            inertia_x1 += axis.dot(&(arm.cross(&(f.r * p)) + f.r * h));
         }
         // The rigid hub of the hinge turns with the root triad (`System::add_hub_inertia`).
         let j_hub = self.cfg.hub_inertia;
-        ke += 0.5 * j_hub * wroot[0] * wroot[0];
-        h1 += j_hub * wroot[0];
+        let w1 = axis.dot(&wroot);
+        ke += 0.5 * j_hub * w1 * w1;
+        h1 += j_hub * w1;
         inertia_x1 += j_hub;
         let (lp, lf) = self.sys.load_point_force(s);
         let frames = s.frames.iter().map(|f| FrameOutput { theta: spurrier(&f.r).into(), omega: f.omega.into(), alpha: f.alpha.into() }).collect();
@@ -497,7 +530,7 @@ impl Scene {
             external_work: s.work_ext,
             damping_work: s.work_damp,
             angular_momentum: h1,
-            rotor_speed: wroot[0],
+            rotor_speed: axis.dot(&wroot),
             inertia_x1,
             rotor_azimuth: s.azimuth,
             frames,

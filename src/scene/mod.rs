@@ -327,7 +327,7 @@ impl Scene {
         let (x1, t1) = (Vector3::from(inputs.hub_x), Vector3::from(inputs.hub_theta));
         if x1 != self.state.hub_x || t1 != self.state.hub_theta {
             if self.state.z.iter().chain(self.state.zd.iter()).any(|v| *v != 0.0) {
-                return Err(SolverError::param("hub.x1", "an initial hub pose needs the blade undeformed and at rest"));
+                return Err(SolverError::param("hub.x, hub.theta", "an initial hub pose needs the blade undeformed and at rest"));
             }
             let (x0, r0) = (self.state.hub_x, rodrigues(&self.state.hub_theta));
             let turn = rodrigues(&t1) * r0.transpose();

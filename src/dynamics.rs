@@ -1,7 +1,7 @@
 //! One time step of the constrained multibody system: Newmark prediction and Newton iteration
 //! together with the moving-frame updates (Section 4).
 
-use crate::assembly::{BodyMatrices, End, Model};
+use crate::assembly::{BodyMatrices, End, HubPose, Model};
 use crate::error::SolverError;
 use crate::frame::{Frame, FrameRates, NodeMotion, spurrier};
 use crate::newmark::Newmark;
@@ -34,6 +34,8 @@ pub struct Settings {
     pub length: f64,
     /// Force scale below which multiplier increments count as absolute, N.
     pub force_scale: f64,
+    /// Inertia J_hub of a rigid hub about x̄1 that turns with the root node (the hinge), kg m².
+    pub hub_inertia: f64,
 }
 
 /// A force applied at a fixed material point of one body.
@@ -56,6 +58,9 @@ pub struct StepInputs {
     pub hub_rate_end: f64,
     /// Prescribed pitch about the root's x3 axis at the end of the step, rad.
     pub pitch_end: f64,
+    /// Prescribed hub centre (fixed components, m) and hub rotation vector (rad) at the end of the step.
+    pub hub_x_end: Vector3<f64>,
+    pub hub_theta_end: Vector3<f64>,
 }
 
 /// The complete dynamic state (a plain value: cloning it is an FMU state).
@@ -72,6 +77,9 @@ pub struct State {
     pub psi_rate: f64,
     /// Prescribed pitch of the root about its x3 axis (input `pitch`), rad.
     pub pitch: f64,
+    /// Prescribed hub centre, fixed components, m, and hub rotation vector, rad (inputs `hub.x*`, `hub.theta*`).
+    pub hub_x: Vector3<f64>,
+    pub hub_theta: Vector3<f64>,
     pub work_ext: f64,
     pub work_damp: f64,
     pub power_ext: f64,
@@ -98,12 +106,13 @@ impl State {
             v.extend_from_slice(x);
         }
         v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
+        v.extend(self.hub_x.iter().chain(self.hub_theta.iter()));
         v
     }
 
     /// Inverse of `to_vec`, checked against the expected dimensions.
     pub fn from_vec(v: &[f64], frames: usize, n: usize, nc: usize) -> Result<State, String> {
-        let want = 4 + 24 * frames + 3 * n + nc + 16;
+        let want = 4 + 24 * frames + 3 * n + nc + 22;
         if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 {
             return Err(format!("state has {} numbers for dimensions {:?}; this model needs {want}", v.len(), v.get(1..4)));
         }
@@ -119,7 +128,7 @@ impl State {
             fr.push(Frame { xc: v3(0), vc: v3(3), ac: v3(6), r: nalgebra::Matrix3::from_column_slice(&x[9..18]), omega: v3(18), alpha: v3(21) });
         }
         let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
-        let s = take(16);
+        let s = take(22);
         Ok(State {
             t: v[0],
             frames: fr,
@@ -141,8 +150,36 @@ impl State {
             f_ext: Vector3::new(s[11], s[12], s[13]),
             root_torque: s[14],
             pitch: s[15],
+            hub_x: Vector3::new(s[16], s[17], s[18]),
+            hub_theta: Vector3::new(s[19], s[20], s[21]),
         })
     }
+
+    /// The pose the root rows hold the blade to (hub centre and rotation, ψ, pitch).
+    pub fn hub_pose(&self) -> HubPose {
+        HubPose { psi: self.psi, pitch: self.pitch, x: self.hub_x, r: crate::frame::rodrigues(&self.hub_theta) }
+    }
+}
+
+/// The rotation rows (φ1, φ2, φ3) of body 0's root observer gathered by coordinate, sorted: the
+/// coordinates a hub inertia acts on.
+fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
+    let o = &model.bodies[0].node_a;
+    let mut cols: Vec<(usize, Vector3<f64>)> = Vec::new();
+    for c in 0..3 {
+        for &(j, v) in &o.rows[3 + c] {
+            match cols.iter_mut().find(|(k, _)| *k == j) {
+                Some((_, w)) => w[c] += v,
+                None => {
+                    let mut w = Vector3::zeros();
+                    w[c] = v;
+                    cols.push((j, w));
+                }
+            }
+        }
+    }
+    cols.sort_by_key(|(j, _)| *j);
+    cols
 }
 
 /// The model with its loads and settings, plus reusable work storage.
@@ -165,6 +202,8 @@ pub struct System {
     red_work: faer::Mat<f64>,
     /// Scale of the constraint border of K̂.
     cscale: f64,
+    /// The root node's rotation rows by coordinate of body 0, (j, ∂φ/∂z_j), when there is a hub inertia.
+    hub_columns: Vec<(usize, Vector3<f64>)>,
 }
 
 impl System {
@@ -174,14 +213,15 @@ impl System {
         let nf = model.bodies.iter().map(|b| 6 * b.mesh.nodes()).max().unwrap_or(0);
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], fe_work, fe_out, red_work, cscale: 1.0 };
+        let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
     }
 
     /// The entries of K̂ in the order `residual` adds them: the body blocks (M, C, K on each body's
-    /// pattern), then for each constraint row its B and Bᵀ entries.
+    /// pattern), then for each constraint row its B and Bᵀ entries, then the hub inertia's block.
     fn pattern_order(&self) -> Vec<(usize, usize)> {
         let nd = self.model.n_dof();
         let mut order = Vec::new();
@@ -194,7 +234,7 @@ impl System {
         let frames: Vec<Frame> = (0..self.model.bodies.len()).map(|_| Frame::at_rest(Vector3::zeros(), nalgebra::Matrix3::identity())).collect();
         let z = vec![0.0; nd];
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &frames, &z, 0.0, 0.0);
+            let e = self.model.eval_row(i, &frames, &z, &HubPose::fixed(0.0, 0.0));
             for (end, _) in e.grads.iter() {
                 let Some(end) = end else { continue };
                 let o = self.model.observer(*end);
@@ -207,7 +247,45 @@ impl System {
                 }
             }
         }
+        let off = self.model.offsets[0];
+        for (i, _) in &self.hub_columns {
+            for (j, _) in &self.hub_columns {
+                order.push((off + i, off + j));
+            }
+        }
         order
+    }
+
+    /// The rigid hub on the hinge (`Settings::hub_inertia`). It turns with the root node about x̄1,
+    /// so its moment on the root is −J (ē1 · α_root) ē1, α_root = R (α + ω × φ̇ + φ̈) the root triad's
+    /// angular acceleration (`Frame::point_rotation`); about the other axes the bearing carries it.
+    /// In frame components, with n = Rᵀ ē1, that is the generalized force −J n nᵀ (α + ω × φ̇ + φ̈) on
+    /// the root's φ: a mass J n nᵀ, a gyroscopic term J n (n × ω)ᵀ on φ̇ and the frame's load
+    /// −J n nᵀ α, the d/dt of ∂/∂φ̇ of ½ J (ē1 · R(ω + φ̇))². With `kkt`, adds
+    /// a_m J g gᵀ + a_c J g qᵀ (g = Oᵀ n, q = Oᵀ (n × ω), O the root's rotation rows).
+    fn add_hub_inertia(&self, s: &State, am: f64, ac: f64, r: &mut [f64], kkt: Option<&mut SparseKkt>) {
+        let j_hub = self.settings.hub_inertia;
+        if self.hub_columns.is_empty() {
+            return;
+        }
+        let f = &s.frames[0];
+        let o = &self.model.bodies[0].node_a;
+        let n = f.r.transpose() * Vector3::x();
+        let (zd, zdd) = (self.model.body_slice(0, &s.zd), self.model.body_slice(0, &s.zdd));
+        let acc = n.dot(&(f.alpha + f.omega.cross(&o.rotation(zd)) + o.rotation(zdd)));
+        let off = self.model.offsets[0];
+        for (j, c) in &self.hub_columns {
+            r[off + j] -= j_hub * acc * n.dot(c);
+        }
+        if let Some(kkt) = kkt {
+            let nw = n.cross(&f.omega);
+            for (_, ci) in &self.hub_columns {
+                let gi = j_hub * n.dot(ci);
+                for (_, cj) in &self.hub_columns {
+                    kkt.add(gi * (am * n.dot(cj) + ac * nw.dot(cj)));
+                }
+            }
+        }
     }
 
     fn form_matrices(&mut self, frames: &[Frame]) {
@@ -235,7 +313,7 @@ impl System {
             st.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
         }
         if inputs.root_torque != 0.0 {
-            let m = frames[0].r.transpose() * Vector3::new(inputs.root_torque, 0.0, 0.0);
+            let m = frames[0].r.transpose() * (crate::frame::rodrigues(&inputs.hub_theta_end) * Vector3::new(inputs.root_torque, 0.0, 0.0));
             let n0 = self.model.bodies[0].n;
             self.model.bodies[0].node_a.add_transpose(&[0.0, 0.0, 0.0, m[0], m[1], m[2]], &mut f[..n0]);
         }
@@ -274,7 +352,7 @@ impl System {
             let b = &self.model.bodies[0];
             let ma = self.motion(0, &b.node_a, 0.0, s);
             let (_, w, _) = s.frames[0].point_rotation(&ma);
-            p_ext += inputs.root_torque * w[0];
+            p_ext += inputs.root_torque * (s.hub_pose().r * Vector3::x()).dot(&w);
         }
         let mut p_damp = 0.0;
         for (k, b) in self.model.bodies.iter().enumerate() {
@@ -340,8 +418,9 @@ impl System {
         self.add_external(s.t, &s.frames, inputs, &mut r[..nd]);
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
+        let hub = s.hub_pose();
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi, s.pitch);
+            let e = self.model.eval_row(i, &s.frames, &s.z, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst = worst.max(e.value.abs() * scale);
             r[nd + i] = -cs * e.value;
@@ -361,6 +440,7 @@ impl System {
                 }
             }
         }
+        self.add_hub_inertia(s, am, ac, &mut r, assemble.then_some(&mut kkt));
         debug_assert!(!assemble || kkt.complete());
         self.rhs = r;
         self.kkt = Some(kkt);
@@ -369,8 +449,9 @@ impl System {
 
     /// max |Φ| over the constraint rows at a state (rotation rows scaled by the blade length), m.
     fn constraint_violation(&self, s: &State) -> f64 {
+        let hub = s.hub_pose();
         (0..self.model.n_constraints()).fold(0.0, |worst: f64, i| {
-            let e = self.model.eval_row(i, &s.frames, &s.z, s.psi, s.pitch);
+            let e = self.model.eval_row(i, &s.frames, &s.z, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst.max(e.value.abs() * scale)
         })
@@ -544,6 +625,8 @@ impl System {
         s.psi = s0.psi + 0.5 * (s0.psi_rate + inputs.hub_rate_end) * dt;
         s.psi_rate = inputs.hub_rate_end;
         s.pitch = inputs.pitch_end;
+        s.hub_x = inputs.hub_x_end;
+        s.hub_theta = inputs.hub_theta_end;
         let nd = self.model.n_dof();
         let tol = self.settings.newton_tol;
         let len = self.settings.length;

@@ -141,6 +141,11 @@ pub struct SceneConfig {
     /// Blade length for OpenFAST blade files given without a BeamDyn primary file, m; 0 = from the
     /// files. (default: 0)
     pub blade_length: f64,
+    /// Inertia J_hub of a rigid hub about x̄1, kg m², ≥ 0: on the hinge it turns with the blade root
+    /// (its kinetic energy ½ J_hub (ē1 · ω_root)² acts on the root node's rotation). Only with the
+    /// hinge root joint: a clamped or driven hub's motion is prescribed, so its inertia would do
+    /// nothing. (default: 0)
+    pub hub_inertia: f64,
 }
 
 impl Default for SceneConfig {
@@ -176,6 +181,7 @@ impl Default for SceneConfig {
             skip_torsion_modes: false,
             hub_radius: 0.0,
             blade_length: 0.0,
+            hub_inertia: 0.0,
         }
     }
 }
@@ -261,6 +267,16 @@ impl SceneConfig {
         finite("hub_radius", self.hub_radius)?;
         if self.hub_radius < 0.0 {
             return Err(SolverError::param("hub_radius", format!("{} must be >= 0 m", self.hub_radius)));
+        }
+        finite("hub_inertia", self.hub_inertia)?;
+        if self.hub_inertia < 0.0 {
+            return Err(SolverError::param("hub_inertia", format!("{} must be >= 0 kg m2", self.hub_inertia)));
+        }
+        if self.hub_inertia > 0.0 && self.root_joint != RootJoint::Hinge {
+            return Err(SolverError::param(
+                "hub_inertia",
+                format!("{} kg m2 needs the hinge (root_joint = 1): with root_joint = {} the hub's motion is prescribed and its inertia would act on nothing", self.hub_inertia, self.root_joint as i64),
+            ));
         }
         finite("blade_length", self.blade_length)?;
         if self.blade_length < 0.0 {
@@ -392,4 +408,10 @@ pub struct Inputs {
     /// Pitch of the blade about its own axis (the root's x3) at the root joint, rad, linearly
     /// interpolated over the communication step from its previous value.
     pub pitch: f64,
+    /// Prescribed hub centre (the hinge point; from a tower or nacelle model), fixed components, m,
+    /// linearly interpolated over the communication step like `pitch`.
+    pub hub_x: [f64; 3],
+    /// Prescribed hub rotation vector, fixed components, rad: R_hub = exp(θ̃) turns the hub (its x1
+    /// axis, the rotor axis) before the azimuth and pitch; interpolated like `hub_x`.
+    pub hub_theta: [f64; 3],
 }

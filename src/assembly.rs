@@ -72,6 +72,21 @@ pub struct NodeValues {
     pub phi: Vector3<f64>,
 }
 
+/// Displacement and exp(φ̃) of the boundary nodes A and B of every body for one coordinate vector,
+/// read once for all the constraint rows (each rotation row would otherwise redo the observers and a
+/// Rodrigues formula for every node it touches).
+#[derive(Debug, Clone, Default)]
+pub struct Ends {
+    u: Vec<Vector3<f64>>,
+    rot: Vec<Matrix3<f64>>,
+}
+
+impl Ends {
+    fn idx(e: End) -> usize {
+        2 * e.body + e.at_b as usize
+    }
+}
+
 /// One constraint row evaluated: value and gradient (with respect to u and φ) at one or two nodes.
 pub struct RowEval {
     pub value: f64,
@@ -127,11 +142,33 @@ impl Model {
         NodeValues { u: o.displacement(y), phi: o.rotation(y) }
     }
 
+    /// Fills `ends` with the boundary nodes' displacement and exp(φ̃) for coordinates z.
+    pub fn fill_ends(&self, z: &[f64], ends: &mut Ends) {
+        let n = 2 * self.bodies.len();
+        ends.u.resize(n, Vector3::zeros());
+        ends.rot.resize(n, Matrix3::identity());
+        for body in 0..self.bodies.len() {
+            for at_b in [false, true] {
+                let e = End { body, at_b };
+                let v = self.node_values(e, z);
+                ends.u[Ends::idx(e)] = v.u;
+                ends.rot[Ends::idx(e)] = rodrigues(&v.phi);
+            }
+        }
+    }
+
+    /// `fill_ends` into a new value.
+    pub fn ends(&self, z: &[f64]) -> Ends {
+        let mut e = Ends::default();
+        self.fill_ends(z, &mut e);
+        e
+    }
+
     /// Fixed-frame position x̄_c + R (s + u) of a boundary node (Eq. 2).
-    pub fn node_position(&self, e: End, frames: &[Frame], z: &[f64]) -> Vector3<f64> {
+    fn node_position(&self, e: End, frames: &[Frame], ends: &Ends) -> Vector3<f64> {
         let f = &frames[e.body];
         let s = Vector3::new(0.0, 0.0, if e.at_b { self.bodies[e.body].length } else { 0.0 });
-        f.xc + f.r * (s + self.node_values(e, z).u)
+        f.xc + f.r * (s + ends.u[Ends::idx(e)])
     }
 
     /// R* n of Eq. 17 with the node rotation taken exactly, R* = R exp(φ̃), in frame components
@@ -141,9 +178,8 @@ impl Model {
     /// against its frame by about the deflection slope, and the linearization error φ²/2 then
     /// changes whenever a frame update re-expresses φ: every update would leave a constraint
     /// violation for Newton to remove. The exact rotation keeps Eq. 18 invariant under updates.
-    fn node_vector(&self, e: End, n: &Vector3<f64>, frames: &[Frame], z: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
-        let phi = self.node_values(e, z).phi;
-        let body = rodrigues(&phi) * n;
+    fn node_vector(&self, e: End, n: &Vector3<f64>, frames: &[Frame], ends: &Ends) -> (Vector3<f64>, Vector3<f64>) {
+        let body = ends.rot[Ends::idx(e)] * n;
         (body, frames[e.body].r * body)
     }
 
@@ -156,9 +192,9 @@ impl Model {
         }
     }
 
-    fn partner_vector(&self, p: &Partner, frames: &[Frame], z: &[f64], hub: &HubPose) -> Vector3<f64> {
+    fn partner_vector(&self, p: &Partner, frames: &[Frame], ends: &Ends, hub: &HubPose) -> Vector3<f64> {
         match p {
-            Partner::Body(e, n) => self.node_vector(*e, n, frames, z).1,
+            Partner::Body(e, n) => self.node_vector(*e, n, frames, ends).1,
             Partner::Hub(m) => hub.r * m,
             Partner::SpinningHub => hub.spin_vector(),
         }
@@ -168,14 +204,19 @@ impl Model {
     /// prescribed pose. The pitch turns the root's body vectors of the rows against the hub by −pitch
     /// about the body x3, so that the root is held at R_hub · R_x(ψ) · R_x3(pitch).
     pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], hub: &HubPose) -> RowEval {
+        self.eval_row_at(i, frames, &self.ends(z), hub)
+    }
+
+    /// `eval_row` with the boundary nodes read already (`fill_ends`).
+    pub fn eval_row_at(&self, i: usize, frames: &[Frame], ends: &Ends, hub: &HubPose) -> RowEval {
         match &self.rows[i] {
             Row::Position { a, b, k } => {
-                let mut value = self.node_position(*a, frames, z)[*k];
+                let mut value = self.node_position(*a, frames, ends)[*k];
                 let ra = frames[a.body].r;
                 let ga = [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], 0.0, 0.0, 0.0];
                 let gb = match b {
                     Some(b) => {
-                        value -= self.node_position(*b, frames, z)[*k];
+                        value -= self.node_position(*b, frames, ends)[*k];
                         let rb = frames[b.body].r;
                         (Some(*b), [-rb[(*k, 0)], -rb[(*k, 1)], -rb[(*k, 2)], 0.0, 0.0, 0.0])
                     }
@@ -185,15 +226,15 @@ impl Model {
             }
             Row::RootOnHub { a, k, arm, spinning: true } => {
                 let at = hub.x + hub.spin_vector() * *arm;
-                let value = self.node_position(*a, frames, z)[*k] - at[*k];
+                let value = self.node_position(*a, frames, ends)[*k] - at[*k];
                 let ra = frames[a.body].r;
                 RowEval { value, grads: [(Some(*a), [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], 0.0, 0.0, 0.0]), (None, [0.0; 6])] }
             }
             Row::RootOnHub { a, k, arm, spinning: false } => {
                 // δ(R exp(φ̃) e3) ≈ R (δφ × n*) as for the rotation rows, so ∂/∂φ of −arm (R n*)_k
                 // is arm (R [n*]×)_k.
-                let (n, rn) = self.node_vector(*a, &Vector3::z(), frames, z);
-                let value = self.node_position(*a, frames, z)[*k] - hub.x[*k] - arm * rn[*k];
+                let (n, rn) = self.node_vector(*a, &Vector3::z(), frames, ends);
+                let value = self.node_position(*a, frames, ends)[*k] - hub.x[*k] - arm * rn[*k];
                 let ra = frames[a.body].r;
                 let cross = nalgebra::Matrix3::new(0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0);
                 let rc = ra * cross;
@@ -204,13 +245,13 @@ impl Model {
                 // Gradients with the spatial spin of the rotated vectors, δ(R exp(φ̃) n) ≈ R (δφ × n*),
                 // exact at φ = 0 and within O(|φ|) otherwise (Newton then converges linearly, fast).
                 let na = &self.root_vector(na, b, hub.pitch);
-                let (na_star, va) = self.node_vector(*a, na, frames, z);
-                let m = self.partner_vector(b, frames, z, hub);
+                let (na_star, va) = self.node_vector(*a, na, frames, ends);
+                let m = self.partner_vector(b, frames, ends, hub);
                 let ca = na_star.cross(&(frames[a.body].r.transpose() * m));
                 let ga = [0.0, 0.0, 0.0, ca[0], ca[1], ca[2]];
                 let gb = match b {
                     Partner::Body(e, nb) => {
-                        let nb_star = self.node_vector(*e, nb, frames, z).0;
+                        let nb_star = self.node_vector(*e, nb, frames, ends).0;
                         let cb = nb_star.cross(&(frames[e.body].r.transpose() * va));
                         (Some(*e), [0.0, 0.0, 0.0, cb[0], cb[1], cb[2]])
                     }
@@ -225,16 +266,17 @@ impl Model {
     /// for a rotation row; for a hinge root row (force λ e_k on the hub at the root, its φ gradient a
     /// moment on the blade), −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
     pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], hub: &HubPose) -> Vector3<f64> {
+        let ends = &self.ends(z);
         match &self.rows[i] {
             Row::RootOnHub { a, k, arm, spinning: false } => {
-                let e3 = self.node_vector(*a, &Vector3::z(), frames, z).1;
+                let e3 = self.node_vector(*a, &Vector3::z(), frames, ends).1;
                 let mut ek = Vector3::zeros();
                 ek[*k] = 1.0;
                 e3.cross(&ek) * (-arm * lambda)
             }
             Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
-                let va = self.node_vector(*a, &self.root_vector(na, b, hub.pitch), frames, z).1;
-                va.cross(&self.partner_vector(b, frames, z, hub)) * lambda
+                let va = self.node_vector(*a, &self.root_vector(na, b, hub.pitch), frames, ends).1;
+                va.cross(&self.partner_vector(b, frames, ends, hub)) * lambda
             }
             _ => Vector3::zeros(),
         }

@@ -1,7 +1,7 @@
 //! One time step of the constrained multibody system: Newmark prediction and Newton iteration
 //! together with the moving-frame updates (Section 4).
 
-use crate::assembly::{BodyMatrices, End, HubPose, Model};
+use crate::assembly::{BodyMatrices, End, Ends, HubPose, Model};
 use crate::error::SolverError;
 use crate::frame::{Frame, FrameRates, NodeMotion, spurrier};
 use crate::newmark::Newmark;
@@ -197,6 +197,8 @@ pub struct System {
     /// Frame-update work storage: FE values of (z, ż, z̈) before and after, and reduced columns.
     /// Newton increment work vector.
     dz: Vec<f64>,
+    /// The boundary nodes as the constraint rows read them, work storage.
+    ends: Ends,
     fe_work: faer::Mat<f64>,
     fe_out: faer::Mat<f64>,
     red_work: faer::Mat<f64>,
@@ -214,7 +216,7 @@ impl System {
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], ends: Ends::default(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -419,8 +421,10 @@ impl System {
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
         let hub = s.hub_pose();
+        let mut ends = std::mem::take(&mut self.ends);
+        self.model.fill_ends(&s.z, &mut ends);
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row(i, &s.frames, &s.z, &hub);
+            let e = self.model.eval_row_at(i, &s.frames, &ends, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst = worst.max(e.value.abs() * scale);
             r[nd + i] = -cs * e.value;
@@ -444,14 +448,16 @@ impl System {
         debug_assert!(!assemble || kkt.complete());
         self.rhs = r;
         self.kkt = Some(kkt);
+        self.ends = ends;
         worst
     }
 
     /// max |Φ| over the constraint rows at a state (rotation rows scaled by the blade length), m.
-    fn constraint_violation(&self, s: &State) -> f64 {
+    fn constraint_violation(&mut self, s: &State) -> f64 {
         let hub = s.hub_pose();
+        self.model.fill_ends(&s.z, &mut self.ends);
         (0..self.model.n_constraints()).fold(0.0, |worst: f64, i| {
-            let e = self.model.eval_row(i, &s.frames, &s.z, &hub);
+            let e = self.model.eval_row_at(i, &s.frames, &self.ends, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
             worst.max(e.value.abs() * scale)
         })

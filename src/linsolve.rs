@@ -61,7 +61,11 @@ impl SparseKkt {
                 .map(|&(i, j)| s.col_range(j).start + s.row_idx_of_col_raw(j).binary_search(&i).expect("entry in pattern"))
                 .collect()
         };
-        let symbolic = factorize_symbolic_lu(mat.symbolic(), LuSymbolicParams::default()).map_err(|e| format!("symbolic LU: {e:?}"))?;
+        // Supernodal numeric LU: for the banded FE blocks (bandwidth 12-18) faer's default picks the
+        // simplicial one, which costs 22 % more instructions over the Section 5 scene's full model
+        // (callgrind, 30 s: 2522 -> 1961 M instructions in all).
+        let params = LuSymbolicParams { supernodal_flop_ratio_threshold: faer::sparse::linalg::SupernodalThreshold::FORCE_SUPERNODAL, ..Default::default() };
+        let symbolic = factorize_symbolic_lu(mat.symbolic(), params).map_err(|e| format!("symbolic LU: {e:?}"))?;
         // Dense LU for small or dense systems: a reduced model's K̂ is dense blocks plus the border, and
         // faer's sparse LU pays for a pattern it cannot exploit there. Measured on the Section 5 scene
         // (30 s, wall time): fixed-fixed 23+39 modes (n = 91, 49 % filled) 0.58 s sparse, 0.18 s dense;

@@ -41,6 +41,10 @@ pub struct AutoSpec {
     pub omega_load: f64,
     /// Position s3 of the scene's point load on this substructure, m, if it lies on it.
     pub load_s3: Option<f64>,
+    /// Both end nodes are boundary DOF (fixed-fixed, not the outermost): the outputs the tolerance is
+    /// about (tip x̄1 on the outermost substructure, root F1 at a boundary) then see only the dynamic
+    /// part of the truncation error (`auto_count`).
+    pub joined_both_ends: bool,
 }
 
 /// Every fixed-interface mode below `AUTO_CUTOFF` · ω_L is kept whatever the estimate says: a mode
@@ -246,9 +250,26 @@ pub fn truncation_estimates(modes: &InteriorModes, f: &[f64], omega_load: f64) -
 
 /// The auto choice: the fewest candidates k that keep every mode below AUTO_CUTOFF · ω_L and whose
 /// largest estimate over the load patterns is at most the target.
+///
+/// For a substructure joined at both ends (`AutoSpec::joined_both_ends`) only the dynamic part of the
+/// estimate counts. Craig-Bampton's reduced stiffness is block-diagonal, [K̄_bb 0; 0 Λ], with the
+/// interior load reaching the boundary as f_b + Vᵀ f_e whatever the modes, so the static boundary
+/// response is exact for any mode count and the static error of the modes left out stays inside the
+/// substructure; the rest of the model (the tip on the outermost substructure, the root force at a
+/// boundary) feels only the inertia of that missing deflection, the excess of the dynamic response
+/// over the static one: the estimate times (ω_L / ω_next)², i.e. amplification − 1 in place of the
+/// amplification.
 pub fn auto_count(fe: &Substructure, modes: &InteriorModes, auto: &AutoSpec) -> (usize, AutoReport) {
     let patterns = load_patterns(fe, auto.load_s3);
-    let est: Vec<(&'static str, Vec<f64>)> = patterns.iter().map(|(name, f)| (*name, truncation_estimates(modes, f, auto.omega_load))).collect();
+    let dynamic_only = |mut e: Vec<f64>| {
+        if auto.joined_both_ends {
+            for (k, v) in e.iter_mut().enumerate().take(modes.candidates.len()) {
+                *v *= (auto.omega_load / modes.freqs[modes.candidates[k]]).powi(2);
+            }
+        }
+        e
+    };
+    let est: Vec<(&'static str, Vec<f64>)> = patterns.iter().map(|(name, f)| (*name, dynamic_only(truncation_estimates(modes, f, auto.omega_load)))).collect();
     let nc = modes.candidates.len();
     let worst = |k: usize| est.iter().map(|(n, e)| (*n, e[k])).fold(("none", 0.0), |a, b| if b.1 > a.1 { b } else { a });
     let below_cutoff = modes.candidates.iter().filter(|&&j| modes.freqs[j] < AUTO_CUTOFF * auto.omega_load).count();

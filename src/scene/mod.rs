@@ -90,6 +90,7 @@ impl Scene {
             let mut modes = selections[k];
             if let crate::cms::ModeSelection::Auto(a) = &mut modes {
                 a.load_s3 = (k == kb).then_some(s3);
+                a.joined_both_ends = interface == crate::cms::Interface::FixedFixed && k + 1 < nb;
                 a.target = cfg.tolerance / n_reduced as f64;
             }
             let spec = crate::cms::ReductionSpec { interface, modes, omega_n: omega_modes, geometric_stiffness: cfg.geometric_stiffness, skip_torsion: cfg.skip_torsion_modes };

@@ -7,6 +7,9 @@ pareto.png       speed against accuracy, every configuration of the Section 5 sc
 convergence.png  the reference's convergence in dt, and mesh / substructure refinement of the full model
 stability.png    stable / inaccurate / failed runs over alpha and dt, with the failure reason per cell
 scaling.png      wall time per step against elements per substructure and number of substructures
+pareto_reduction.png  the reduced configurations at the scene's dt against their reduction error alone (against
+                 the full FE model with the same mesh, dt and alpha), with the auto points, their tolerances and
+                 the "near the front" verdict (NEAR_FACTOR) written to summary.md and auto_verdict.csv
 auto.png         the modes = "auto" models: reduction error against the full FE model with the same mesh,
                  dt and alpha, per tolerance (auto.csv; the auto points are also on pareto.png)
 """
@@ -29,6 +32,14 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 X = "cpu_median"
 SCALING_Y = "cpu_us_per_step"
 FAILED = ("newton", "diverged", "frames", "step", "energy", "drift", "gap")
+# "Near the front" (issue 5, section 5): an auto point with tolerance tol is near the front when it meets
+# tol and its time is at most NEAR_FACTOR times that of the cheapest configuration of the Pareto grid
+# (same dt, passing every run criterion) whose reduction error max(tip x1, F1) is also at most tol. That
+# configuration is the front's point for tol: no configuration meets tol for less. Fixed before the run.
+NEAR_FACTOR = 1.5
+SCENE_DT = "0.02"
+# The reduction error is drawn down to this floor; a full FE configuration (error 0 by definition) sits on it.
+RED_FLOOR = 1e-9
 
 
 def read(path):
@@ -126,6 +137,129 @@ def plot_pareto(d, summary):
         if is_paper(r) or r["family"] == "full FE":
             summary.append(f"  - {r['family']} {r['label']}: {r['n_dof']} DOF, {num(r[X]):.3f} s (wall {num(r['wall_median']):.3f} s), "
                            f"errors tip {num(r['err_tip1']):.2e}, F1 {num(r['err_F1']):.2e}, {r['status']} {r['reason']}")
+
+
+def red_err(r):
+    """max(tip x1, F1) reduction error of a pareto.csv row (nan when not measured)."""
+    return max(num(r["err_red_tip1"]), num(r["err_red_F1"]))
+
+
+def plot_pareto_reduction(d, summary):
+    rows = read(d / "pareto.csv")
+    if "err_red_tip1" not in rows[0]:
+        print("study.py: pareto.csv has no reduction errors (err_red_tip1), pareto_reduction.png skipped")
+        return
+    rows = [r for r in rows if r["dt"] == SCENE_DT]
+    auto = read(d / "auto.csv") if (d / "auto.csv").is_file() else []
+    auto = [r for r in auto if r["dt"] == SCENE_DT]
+    for r in auto:
+        r["err_red_tip1"], r["err_red_F1"] = r["err_same_dt_tip1"], r["err_same_dt_F1"]
+    styles = {"full FE": ("k", "s"), "fixed-fixed": ("tab:blue", "o"), "fixed-free": ("tab:orange", "^"),
+              "4 x 5 full FE": ("0.4", "D"), "4 x 5 fixed-fixed": ("tab:cyan", "p"), "4 x 5 fixed-free": ("tab:red", "v")}
+    ceiling = 10.0
+    plot_y = lambda v: max(v, RED_FLOOR * 1.5)  # noqa: E731 (the full FE points, error 0, on the floor)
+    # The front of the grid (auto points excluded, they are what is judged against it): runs at the
+    # scene's dt passing every run criterion ("inaccurate" against the converged reference is not a run
+    # criterion here: the reduction error is what this chart measures).
+    pool = [r for r in rows if r["status"] not in FAILED and math.isfinite(red_err(r))]
+    def cheapest(tol):
+        ok = [c for c in pool if red_err(c) <= tol]
+        return min(ok, key=lambda c: num(c[X])) if ok else None
+
+    compared = {id(c) for c in (cheapest(num(r["tolerance"])) for r in auto) if c is not None}
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.5), sharex=True)
+    for ax, key, title in [(axes[0], "err_red_tip1", "tip $\\bar x_1$"), (axes[1], "err_red_F1", "root force $F_1$")]:
+        done = [r for r in rows if math.isfinite(num(r[key]))]
+        for fam, (c, m) in styles.items():
+            g = [r for r in done if r["family"] == fam and r["status"] not in FAILED]
+            if g:
+                ax.scatter([num(r[X]) for r in g], [plot_y(num(r[key])) for r in g], c=c, marker=m, s=24, label=fam)
+            h = [r for r in done if r["family"] == fam and r["status"] in FAILED]
+            if h:
+                ax.scatter([num(r[X]) for r in h], [plot_y(num(r[key])) for r in h], facecolors="none", edgecolors=c, marker=m,
+                           s=24, label=None if g else fam)
+            f = [r for r in rows if r["family"] == fam and not math.isfinite(num(r[key]))]
+            if f:
+                ax.scatter([num(r[X]) for r in f], [ceiling] * len(f), c=c, marker="x", s=18, alpha=0.6)
+        front = [pool[i] for i in pareto_front([(num(r[X]), num(r[key])) for r in pool])]
+        ax.step([num(r[X]) for r in front], [plot_y(num(r[key])) for r in front], where="post", c="g", lw=1.2,
+                label="Pareto front (grid, runs passing every criterion)")
+        # Labelled: the configurations the verdict compares the auto points with (below) and the full FE.
+        for r in front:
+            if id(r) in compared or r["family"] == "full FE":
+                ax.annotate(f"{r['family']} {r['label']}", (num(r[X]), plot_y(num(r[key]))), fontsize=6.5, color="g",
+                            xytext=(3, -9), textcoords="offset points")
+        for r in rows:
+            if is_paper(r):
+                y = plot_y(num(r[key])) if math.isfinite(num(r[key])) else ceiling
+                ax.scatter([num(r[X])], [y], s=140, facecolors="none", edgecolors="m", lw=1.5)
+                off = (6, 8) if r["family"] == "fixed-fixed" else (6, -16)
+                ax.annotate(f"paper 33 DOF {r['family']}" + (f" ({r['status']})" if r["status"] in FAILED else ""),
+                            (num(r[X]), y), fontsize=7, color="m", xytext=off, textcoords="offset points")
+        if auto:
+            ax.scatter([num(r[X]) for r in auto], [plot_y(num(r[key])) for r in auto], c="tab:purple", marker="*", s=110, zorder=4,
+                       label='fixed-fixed modes = "auto" (line: its tolerance)')
+        for i, r in enumerate(auto):
+            t = num(r["tolerance"])
+            ax.axhline(t, c="tab:purple", ls="--", lw=0.7, alpha=0.7)
+            ax.text(0.005, t * 1.12, f"tolerance {r['tolerance']}", fontsize=6.5, color="tab:purple", transform=ax.get_yaxis_transform())
+            ax.annotate(f"{r['tolerance']} ({r['modes'].replace(',', '+')})", (num(r[X]), plot_y(num(r[key]))), fontsize=7,
+                        color="tab:purple", xytext=(5, 3), textcoords="offset points")
+        ax.axhline(ceiling, c="r", ls="--", lw=0.8)
+        ax.text(0.01, ceiling * 1.15, "step failed (x, at the time run before failing)", fontsize=7, color="r",
+                transform=ax.get_yaxis_transform())
+        ax.text(0.99, RED_FLOOR * 2.2, "full FE: reduction error 0 by definition (drawn on the floor)", fontsize=6.5, color="0.3",
+                ha="right", transform=ax.get_yaxis_transform())
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_ylim(RED_FLOOR, ceiling * 2.5)
+        ax.set_xlabel(f"time for the 30 s scene, s (one core, in process, median of repeats; {'thread CPU' if X.startswith('cpu') else 'wall'} time)")
+        ax.set_ylabel(f"RMS of ({title} − full FE) over 10-30 s / RMS")
+        ax.set_title(f"reduction error in {title} (against full FE, same mesh, Δt, α)", fontsize=10)
+        ax.text(0.99, 0.84, "labelled: the cheapest configuration meeting each auto tolerance in max(tip, F1)",
+                fontsize=6.5, color="g", ha="right", va="top", transform=ax.transAxes)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=6.5, loc="center left", ncol=1)
+    fig.suptitle(f"Reduction error against speed: configurations at Δt = {SCENE_DT} s, each against the full FE model "
+                 "with the same mesh, Δt and α (filled: passes every criterion; hollow: a run criterion broken)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(d / "pareto_reduction.png", dpi=110)
+    plt.close(fig)
+
+    # The verdict per auto point.
+    summary.append(f'- Reduction-error Pareto (pareto_reduction.png; Δt = {SCENE_DT} s; error = max of tip x1 and F1, each against '
+                   "the full FE model with the same mesh, Δt and α). An auto point is **near the front** when it meets its "
+                   f"tolerance and its time is at most {NEAR_FACTOR}x that of the cheapest grid configuration (same Δt, "
+                   "passing every run criterion) whose reduction error is also at most that tolerance:")
+    out = ["tolerance,modes,n_dof,err_red,time,meets_tolerance,cheapest_family,cheapest_label,cheapest_n_dof,cheapest_err_red,"
+           "cheapest_time,ratio,near_front"]
+    for r in auto:
+        tol, err, t = num(r["tolerance"]), red_err(r), num(r[X])
+        meets = err <= tol
+        best = cheapest(tol)
+        ratio = t / num(best[X]) if best else math.nan
+        near = meets and best is not None and ratio <= NEAR_FACTOR
+        if not meets:
+            why = "does not meet its tolerance"
+        elif best is None:
+            why = "no grid configuration meets the tolerance to compare with"
+        elif near:
+            why = f"within {NEAR_FACTOR}x"
+        else:
+            why = f"more than {NEAR_FACTOR}x the cheapest configuration meeting the tolerance"
+        cheap_txt = (f"{best['family']} {best['label']} ({best['n_dof']} DOF, error {red_err(best):.2e}, {num(best[X]):.3f} s)"
+                    if best else "none")
+        summary.append(f"  - tolerance {r['tolerance']}: auto {r['modes'].replace(',', '+')} ({r['n_dof']} DOF), reduction error "
+                       f"{err:.2e} (tip {num(r['err_red_tip1']):.2e}, F1 {num(r['err_red_F1']):.2e}), {t:.3f} s; cheapest meeting "
+                       f"{r['tolerance']}: {cheap_txt}; ratio {ratio:.2f}: **{'NEAR the front' if near else 'NOT near the front'}** ({why})")
+        out.append(",".join([r["tolerance"], f'"{r["modes"]}"', r["n_dof"], f"{err:.6e}", f"{t:.6e}", str(int(meets)),
+                             best["family"] if best else "", best["label"] if best else "", best["n_dof"] if best else "",
+                             f"{red_err(best):.6e}" if best else "", f"{num(best[X]):.6e}" if best else "", f"{ratio:.4f}",
+                             str(int(near))]))
+    (d / "auto_verdict.csv").write_text("\n".join(out) + "\n")
+    n_front = len(pareto_front([(num(r[X]), red_err(r)) for r in pool]))
+    summary.append(f"  - ({len(pool)} grid configurations at Δt = {SCENE_DT} s pass every run criterion; {n_front} are on the front of "
+                   "time against max(tip, F1) reduction error.)")
 
 
 def plot_auto(d, summary):
@@ -334,7 +468,7 @@ def main():
     if settings.is_file():
         summary.append("Settings: " + ", ".join(f"{r['key']}={r['value']}" for r in read(settings)))
         summary.append("")
-    for name, f in [("pareto.csv", plot_pareto), ("auto.csv", plot_auto), ("dt_convergence.csv", plot_convergence),
+    for name, f in [("pareto.csv", plot_pareto), ("pareto.csv", plot_pareto_reduction), ("auto.csv", plot_auto), ("dt_convergence.csv", plot_convergence),
                     ("stability.csv", plot_stability), ("scaling.csv", plot_scaling)]:
         if (d / name).is_file():
             f(d, summary)

@@ -14,6 +14,10 @@
 //! - `ref_dt=0.0025` the reference step (its halving, ref_dt/2, is run to show it converged)
 //! - `speed_factor=2` the higher-rotor-speed variant scales P0 and Omega_n by this
 //!
+//! pareto.csv also has the reduction error err_red_tip1, err_red_F1 (issue 5, section 5): the same RMS
+//! error, but against the full FE model with the same mesh, substructures, Δt and α (0 for a full FE
+//! configuration), so that only the reduction error is measured; empty when that model fails.
+//!
 //! Definitions (the issue's): error = RMS over 10-30 s of (x − x_ref) / RMS of x_ref, for the tip's
 //! fixed-frame x̄1 and the root force F1, x_ref being the full FE model on the scene's mesh (2 × 10
 //! elements) at `ref_dt`, linearly interpolated to the run's step times. A run fails when a step
@@ -305,7 +309,24 @@ fn pareto(opts: &Opts) -> Reference {
         cases.push(("4 x 5 fixed-fixed", format!("{m} each"), reduced(&four, Reduction::FixedFixed, &m.to_string())));
         cases.push(("4 x 5 fixed-free", format!("{m} each"), reduced(&four, Reduction::FixedFree, &m.to_string())));
     }
-    let mut text = String::from("family,label,dt,substructures,elements,modes,n_dof,wall_median,wall_min,wall_max,cpu_median,err_tip1,err_F1,status,reason\n");
+    // The reduction error (issue 5, section 5): each configuration against the full FE model with the
+    // same mesh, substructures, Δt and α, so that the Δt error cancels. One run per distinct key; a
+    // full FE configuration is its own such model (error 0).
+    let mut same_models: Vec<((usize, usize, u64, u64), Option<Reference>)> = Vec::new();
+    let mut same_model = |cfg: &SceneConfig| -> Option<usize> {
+        let key = (cfg.substructures, cfg.elements, cfg.dt.to_bits(), cfg.alpha.to_bits());
+        if let Some(i) = same_models.iter().position(|(k, _)| *k == key) {
+            return same_models[i].1.as_ref().map(|_| i);
+        }
+        let full = SceneConfig { reduction: Reduction::Full, modes: base.modes.clone(), tolerance: base.tolerance, ..cfg.clone() };
+        let r = simulate(&full, T_END).unwrap_or_else(|e| panic!("same-model full FE {} x {} dt = {}: {e}", cfg.substructures, cfg.elements, cfg.dt));
+        let ok = r.failure().is_none();
+        eprintln!("pareto: full FE {} x {}, dt = {} as the same-model reference{}", cfg.substructures, cfg.elements, cfg.dt, if ok { "" } else { " failed: reduction errors left empty" });
+        same_models.push((key, ok.then(|| Reference::of(&r))));
+        ok.then_some(same_models.len() - 1)
+    };
+    let same_index: Vec<Option<usize>> = cases.iter().map(|(_, _, cfg)| same_model(cfg)).collect();
+    let mut text = String::from("family,label,dt,substructures,elements,modes,n_dof,wall_median,wall_min,wall_max,cpu_median,err_tip1,err_F1,status,reason,err_red_tip1,err_red_F1\n");
     for (k, (family, label, cfg)) in cases.iter().enumerate() {
         // Timings: one thread, nothing else of the study running, median of the repeats.
         let (mut walls, mut cpus) = (Vec::new(), Vec::new());
@@ -322,16 +343,17 @@ fn pareto(opts: &Opts) -> Reference {
         }
         let r = first.unwrap();
         let (et, ef) = reference.errors(&r);
+        let (rt, rf) = same_index[k].and_then(|i| same_models[i].1.as_ref()).map_or((f64::NAN, f64::NAN), |s| s.errors(&r));
         let (status, reason) = match r.failure() {
             Some((code, why)) => (code.to_string(), why),
             None if et.max(ef) > ACCURACY_TOL => ("inaccurate".into(), String::new()),
             None => ("ok".into(), String::new()),
         };
         let (wmin, wmax) = (walls.iter().copied().fold(f64::INFINITY, f64::min), walls.iter().copied().fold(0.0, f64::max));
-        eprintln!("pareto {k:>3}/{}: {family} {label}: {} DOF, {:.3} s, errors {et:.2e} {ef:.2e} {status}", cases.len(), r.n_dof, median(walls.clone()));
+        eprintln!("pareto {k:>3}/{}: {family} {label}: {} DOF, {:.3} s, errors {et:.2e} {ef:.2e}, reduction errors {rt:.2e} {rf:.2e} {status}", cases.len(), r.n_dof, median(walls.clone()));
         writeln!(
             text,
-            "{family},{label},{},{},{},{},{},{},{},{},{},{},{},{status},{}",
+            "{family},{label},{},{},{},{},{},{},{},{},{},{},{},{status},{},{},{}",
             cfg.dt,
             cfg.substructures,
             cfg.elements,
@@ -343,7 +365,9 @@ fn pareto(opts: &Opts) -> Reference {
             num(median(cpus)),
             num(et),
             num(ef),
-            csv_text(&reason)
+            csv_text(&reason),
+            num(rt),
+            num(rf)
         )
         .unwrap();
     }

@@ -468,6 +468,10 @@ def main():
     if settings.is_file():
         summary.append("Settings: " + ", ".join(f"{r['key']}={r['value']}" for r in read(settings)))
         summary.append("")
+    load = d / "load.txt"
+    if load.is_file():
+        summary.append("Load around the run (uptime; 2 cores): " + "; ".join(" ".join(l.split()) for l in load.read_text().splitlines()))
+        summary.append("")
     for name, f in [("pareto.csv", plot_pareto), ("pareto.csv", plot_pareto_reduction), ("auto.csv", plot_auto), ("dt_convergence.csv", plot_convergence),
                     ("stability.csv", plot_stability), ("scaling.csv", plot_scaling)]:
         if (d / name).is_file():

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The study (issue 5, sections 1-3 and 5): builds the study example, runs every configuration in process
-# (out/study/*.csv), sets up the Python environment and draws the charts (out/study/*.png, summary.md).
+# (out/study/*.csv, the load around the run in load.txt), sets up the Python environment and draws the
+# charts (out/study/*.png, summary.md, auto_verdict.csv).
 # Arguments go to the study example, e.g. `frame_update_tol=1e-3`, `sections=pareto,scaling`,
 # `repeats=5`, `out=out/study-1mm` (see the header of examples/study.rs).
 # Takes about 4-5 minutes on 2 cores (the timed sections run on one thread, the stability map on two).
@@ -12,6 +13,11 @@ for a in "$@"; do
     case "$a" in out=*) out="${a#out=}" ;; esac
 done
 cargo build --release --example study
+mkdir -p "$out"
+# The machine's load around the timed run (the times are thread CPU times, but a loaded machine still
+# shares caches and cores); study.py writes it into summary.md.
+echo "before: $(uptime)" > "$out/load.txt"
 target/release/examples/study "$@"
+echo "after: $(uptime)" >> "$out/load.txt"
 bash tests/setup_venv.sh
 "$root/.venv/bin/python" examples/study.py --dir "$out"

@@ -358,10 +358,36 @@ impl System {
     }
 
     /// Consistent initial accelerations and multipliers: [M Bᵀ; B 0] [ÿ; λ] = [f − C ẏ − K y; 0].
+    ///
+    /// With frame updates, the frames are first aligned with the given state as an update would align
+    /// them (Eqs. 41-51; a_c and α held, the accelerations follow), so that the first step starts from
+    /// the frames' definition instead of making a large update. The first-order re-expression leaves
+    /// the joints open by O(Δθ u) (6e-6 m for the clamped blade in its first mode at 0.1 m); that is
+    /// closed by the least-strain-energy correction, [K + ε M, Bᵀ; B, 0] Δz = [0; −Φ], which puts the
+    /// stiff structure in its quasi-static shape. (Closed in the mass metric instead, the correction is
+    /// a local kick that sets the axial and torsional modes, ~1e3 rad/s, ringing undamped at α = 0;
+    /// their dephasing made tip x̄1(2 s) wander by ±3e-7 m between Δt = 2.5e-3 and 3e-5 s.)
     pub fn initialize(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
         let nd = self.model.n_dof();
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
         s.lam.iter_mut().for_each(|v| *v = 0.0);
+        if self.settings.update_frames {
+            for k in 0..self.model.bodies.len() {
+                self.update_frame(k, s, FrameRates::Held);
+            }
+            self.form_matrices(&s.frames);
+            // ε M only fixes rigid motions K leaves free (a hinge); 1e-4 s⁻² is far below any mode.
+            let coef = (1e-4, 0.0, 1.0);
+            let tol = 1e-3 * self.settings.newton_tol * self.settings.length;
+            if self.residual(s, inputs, coef, true) > tol {
+                self.factorize()?;
+                for _ in 0..5 {
+                    if self.close_joints(s, inputs, coef, tol)? <= tol {
+                        break;
+                    }
+                }
+            }
+        }
         self.form_matrices(&s.frames);
         self.residual(s, inputs, (1.0, 0.0, 0.0), true);
         for i in nd..self.rhs.len() {
@@ -375,6 +401,23 @@ impl System {
         s.power_ext = pe;
         s.power_damp = pd;
         Ok(())
+    }
+
+    /// One position-only Newton correction of the constraints with the last factorization of
+    /// [K̂ Bᵀ; B 0] (assembled with `coef`): Δz from [0; −Φ], added to z alone (ż, z̈ and λ kept),
+    /// when the constraint residual exceeds `tol`. Returns the residual before the correction.
+    fn close_joints(&mut self, s: &mut State, inputs: &StepInputs, coef: (f64, f64, f64), tol: f64) -> Result<f64, SolverError> {
+        let nd = self.model.n_dof();
+        let phi = self.residual(s, inputs, coef, false);
+        if phi <= tol {
+            return Ok(phi);
+        }
+        self.rhs[..nd].iter_mut().for_each(|v| *v = 0.0);
+        let dz = self.solve()?;
+        for (z, d) in s.z.iter_mut().zip(&dz[..nd]) {
+            *z += d;
+        }
+        Ok(phi)
     }
 
     /// Factorizes K̂ as last assembled.
@@ -414,7 +457,9 @@ impl System {
     /// stiffness does not see. The exact map would turn the chord lengthening of a linear bending
     /// shape, |u_B⊥|²/2L, into axial strain at every update: with EA/L of order 1e9 N/m that is an
     /// energy injection and an axial ringing of the multipliers that grows as Δt shrinks.
-    fn update_frame(&self, k: usize, s: &mut State, dt: f64) {
+    ///
+    /// The shift moves the joined nodes by O(Δθ u), which `step` closes by a position-only correction.
+    fn update_frame(&self, k: usize, s: &mut State, rates: FrameRates) {
         let b = &self.model.bodies[k];
         let old = s.frames[k];
         let off = self.model.offsets[k];
@@ -425,7 +470,6 @@ impl System {
             NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(&y, 0), xd: v3(&yd, 0), xdd: v3(&ydd, 0), phi: v3(&y, 3), phid: v3(&yd, 3), phidd: v3(&ydd, 3) }
         };
         let nodes = b.mesh.nodes();
-        let rates = if self.settings.paper_frame_rates { FrameRates::NodeAccelerations } else { FrameRates::StepDifferences { dt } };
         let new = old.updated(&node(0, 0.0), &node(nodes - 1, b.length), rates);
         let dtheta = spurrier(&(old.r.transpose() * new.r));
         let shift = node(0, 0.0).x;
@@ -514,13 +558,15 @@ impl System {
                 for (l, d) in s.lam.iter_mut().zip(&dz[nd..]) {
                     *l += d;
                 }
-                // Increments relative to the state; a multiplier increment below what a round-off
-                // constraint residual (ε times the blade length, through K̂'s stiffness) produces counts
-                // as converged.
+                // Increments relative to the state; increments below what a round-off constraint
+                // residual (ε times the blade length; for the multipliers through K̂'s stiffness)
+                // produces count as converged. (A constraint residual at round-off, ~4e-15 m, kept
+                // asking for the same |Δz| ≈ 5e-14 at every refactorization at newton_tol = 1e-12.)
                 let zn = dot(&s.z, &s.z).sqrt().max(1e-3 * len);
                 let ln = dot(&s.lam, &s.lam).sqrt().max(self.settings.force_scale);
+                let dzz = (dot(&dz[..nd], &dz[..nd]).sqrt() - 1e2 * f64::EPSILON * len).max(0.0);
                 let dl = (dot(&dz[nd..], &dz[nd..]).sqrt() - 1e3 * f64::EPSILON * self.cscale * len).max(0.0);
-                last_dz = (dot(&dz[..nd], &dz[..nd]).sqrt() / zn).max(dl / ln);
+                last_dz = (dzz / zn).max(dl / ln);
                 if have_increment && last_dz > 0.25 * prev_dz {
                     refactor = true;
                 }
@@ -544,7 +590,8 @@ impl System {
                     gaps[k] > self.settings.frame_update_tol
                 };
                 if need {
-                    self.update_frame(k, &mut s, dt);
+                    let rates = if self.settings.paper_frame_rates { FrameRates::NodeAccelerations } else { FrameRates::StepDifferences { dt } };
+                    self.update_frame(k, &mut s, rates);
                     any = true;
                     updates += 1;
                 }
@@ -553,6 +600,13 @@ impl System {
             if !any {
                 break;
             }
+            // The first-order re-expression opened the joints by O(Δθ u). That is a change of
+            // description, not motion: closed by Newton's correction through Newmark's relations it
+            // became a velocity γ/(βΔt) Δz, which grows as Δt shrinks (the clamped blade's free
+            // vibration gained 0.2 % energy in 2 s at Δt = 1.25e-4 s). The same re-expression of the
+            // step's start would carry the same error, so it is closed in z alone, as if the predictor
+            // were shifted, with the current factorization.
+            self.close_joints(&mut s, inputs, (a0, a1, 1.0), 0.0).map_err(|e| fail(t_end, e.to_string()))?;
             if updates > 10 * self.model.bodies.len() {
                 return Err(fail(t_end, format!("frame updates did not converge (gap {:.3e} m)", s.gap)));
             }

@@ -82,6 +82,9 @@ pub enum FrameRates {
     /// velocity (Eqs. 49-51): Newmark's mean (1 − γ) a_n + γ a_{n+1} of the nodal accelerations, in
     /// which the alternating mode cancels (α = 0) or is damped to 2α of its amplitude. The default.
     StepDifferences { dt: f64 },
+    /// a_c and α carried over from the frame being updated (α in the new frame's components): for
+    /// aligning the frames with an initial state, whose accelerations are solved for afterwards.
+    Held,
 }
 
 impl Frame {
@@ -197,6 +200,7 @@ impl Frame {
                 let alpha = al_old + (omega - om_old) / dt;
                 Frame { xc, vc, ac, r, omega, alpha }
             }
+            FrameRates::Held => Frame { xc, vc, ac: self.ac, r, omega, alpha: al_old },
         }
     }
 }

@@ -42,6 +42,17 @@ fn trapezoidal_rule_conserves_the_energy() {
 }
 
 #[test]
+fn small_steps_keep_the_energy() {
+    // The trapezoidal rule conserves the energy at any Δt; the frame updates every step must not feed
+    // the steps' size back into it. At Δt = 1.25e-4 s, the convergence reference below, the largest
+    // change over 2 s is 7.5e-7 (as at 0.02 s). When the joints opened by the re-expression were closed
+    // through Newmark's velocity relation (γ/(βΔt) times the gap) it was 2.2e-3, and the frames started
+    // unaligned (a first update of 4e-3 rad) it was 9e-4 after the first step.
+    let (_, worst, _) = run_energy(0.0, 1.25e-4, 2.0);
+    assert!(worst < 1e-5, "largest relative energy change {worst:e}");
+}
+
+#[test]
 fn numerical_damping_matches_the_amplification_matrix() {
     // For α = 0.08 and Δt = 0.02 s the first mode decays per step by the spectral radius ρ of Newmark's
     // amplification matrix at ω1, so the energy after n steps is ρ^(2n) of the initial energy.
@@ -65,8 +76,8 @@ fn tip_at_2s(alpha: f64, dt: f64) -> f64 {
 
 #[test]
 fn second_order_without_numerical_damping_against_a_moderate_reference() {
-    // The trapezoidal rule is second-order accurate; against a reference at Δt = 6.25e-4 s (itself
-    // converged to 1e-8 m, see the ignored test above for why not 1.25e-4 s), over Δt = 0.02 ... 0.005 s.
+    // The trapezoidal rule is second-order accurate; the same against a coarser reference, Δt = 6.25e-4 s
+    // (8e-8 m from the 1.25e-4 s one), over Δt = 0.02 ... 0.005 s.
     let p = observed_order_against(0.0, 6.25e-4, &[0.02, 0.01, 0.005]);
     assert!((1.8..=2.2).contains(&p), "observed order {p} for α = 0");
 }
@@ -86,8 +97,8 @@ fn observed_order_against(alpha: f64, dt_ref: f64, dts: &[f64]) -> f64 {
 }
 
 #[test]
-#[ignore = "known failure (issue 2 note): the α = 0 reference run at Δt = 1.25e-4 s gains 0.2 % energy in 2 s (multipliers ring at very small steps with an update every step), so it is 5.6e-5 m off the converged tip; the test below uses a coarser reference"]
 fn second_order_without_numerical_damping() {
+    // Measured 2.01 (errors 9.1e-5, 2.2e-5, 5.6e-6, 1.4e-6 m).
     let p = observed_order(0.0);
     assert!((1.8..=2.2).contains(&p), "observed order {p} for α = 0");
 }

@@ -197,8 +197,9 @@ pub struct System {
     /// Frame-update work storage: FE values of (z, ż, z̈) before and after, and reduced columns.
     /// Newton increment work vector.
     dz: Vec<f64>,
-    /// The boundary nodes as the constraint rows read them, work storage.
+    /// The boundary nodes as the constraint rows read them, and Φ before a frame update, work storage.
     ends: Ends,
+    phi_before: Vec<f64>,
     fe_work: faer::Mat<f64>,
     fe_out: faer::Mat<f64>,
     red_work: faer::Mat<f64>,
@@ -216,7 +217,7 @@ impl System {
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], ends: Ends::default(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -452,6 +453,16 @@ impl System {
         worst
     }
 
+    /// Records Φ at a state, for `close_joints` with `relative`.
+    fn record_constraints(&mut self, s: &State) {
+        let hub = s.hub_pose();
+        self.model.fill_ends(&s.z, &mut self.ends);
+        self.phi_before.resize(self.model.n_constraints(), 0.0);
+        for i in 0..self.model.n_constraints() {
+            self.phi_before[i] = self.model.eval_row_at(i, &s.frames, &self.ends, &hub).value;
+        }
+    }
+
     /// max |Φ| over the constraint rows at a state (rotation rows scaled by the blade length), m.
     fn constraint_violation(&mut self, s: &State) -> f64 {
         let hub = s.hub_pose();
@@ -488,7 +499,7 @@ impl System {
             if self.residual(s, inputs, coef, true) > tol {
                 self.factorize()?;
                 for _ in 0..5 {
-                    if self.close_joints(s, tol)? <= tol {
+                    if self.close_joints(s, tol, false)? <= tol {
                         break;
                     }
                 }
@@ -516,7 +527,13 @@ impl System {
     ///
     /// Only the constraint rows are evaluated: the right-hand side is [0; −cs Φ] with the border scale
     /// of the factorization.
-    fn close_joints(&mut self, s: &mut State, tol: f64) -> Result<f64, SolverError> {
+    ///
+    /// With `relative`, only the change of Φ since `record_constraints` is closed: a frame update made
+    /// before Newton has converged (the first one of a step) must close the gap its re-expression
+    /// opened, not the constraint error Newton has yet to remove through Newmark's relations (shifting
+    /// z alone by that would put z out of step with ż and z̈: the full Section 5 model at Δt = 2.5 ms
+    /// diverged at 17 s that way).
+    fn close_joints(&mut self, s: &mut State, tol: f64, relative: bool) -> Result<f64, SolverError> {
         let nd = self.model.n_dof();
         let hub = s.hub_pose();
         self.model.fill_ends(&s.z, &mut self.ends);
@@ -525,8 +542,9 @@ impl System {
         for i in 0..self.model.n_constraints() {
             let e = self.model.eval_row_at(i, &s.frames, &self.ends, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
-            phi = phi.max(e.value.abs() * scale);
-            self.rhs[nd + i] = -self.cscale * e.value;
+            let v = if relative { e.value - self.phi_before[i] } else { e.value };
+            phi = phi.max(v.abs() * scale);
+            self.rhs[nd + i] = -self.cscale * v;
         }
         if phi <= tol {
             return Ok(phi);
@@ -769,6 +787,7 @@ impl System {
             if !self.settings.update_frames {
                 break;
             }
+            self.record_constraints(&s);
             let mut any = false;
             for k in 0..gaps.len() {
                 let lk = self.model.bodies[k].length;
@@ -794,7 +813,7 @@ impl System {
             // vibration gained 0.2 % energy in 2 s at Δt = 1.25e-4 s). The same re-expression of the
             // step's start would carry the same error, so it is closed in z alone, as if the predictor
             // were shifted, with the current factorization.
-            self.close_joints(&mut s, 0.0).map_err(|e| fail(t_end, e.to_string()))?;
+            self.close_joints(&mut s, 0.0, true).map_err(|e| fail(t_end, e.to_string()))?;
             if updates > 10 * self.model.bodies.len() {
                 return Err(fail(t_end, format!("frame updates did not converge (gap {:.3e} m)", s.gap)));
             }

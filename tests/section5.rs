@@ -87,3 +87,31 @@ fn outputs_are_finite() {
         assert!(o.kinetic_energy.is_finite() && o.strain_energy.is_finite());
     }
 }
+
+/// Tip x̄1 of the full FE scene over 30 s at step dt (one value per step, with the step times).
+fn tip_x1_run(dt: f64) -> (Vec<f64>, Vec<f64>) {
+    let cfg = SceneConfig { dt, ..SceneConfig::full_fe() };
+    let mut s = Scene::new(&cfg).unwrap();
+    let n = (30.0 / dt).round() as usize;
+    let (mut t, mut x) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for _ in 0..n {
+        s.advance(dt, &Inputs::default()).unwrap_or_else(|e| panic!("dt = {dt}: {e}"));
+        let o = s.outputs();
+        t.push(o.time);
+        x.push(o.tip[0]);
+    }
+    (t, x)
+}
+
+#[test]
+fn small_steps_converge_over_the_whole_scene() {
+    // Issue 5's reference criterion: halving Δt from 2.5 ms changes the RMS of tip x̄1 over 10-30 s by
+    // less than 0.1 %. (A frame-update change once made the 2.5 ms run diverge at 17 s, which only the
+    // study's reference run showed.)
+    let rms = |(t, x): &(Vec<f64>, Vec<f64>)| {
+        let v: Vec<f64> = t.iter().zip(x).filter(|(t, _)| **t > 10.0 - 1e-9).map(|(_, x)| *x).collect();
+        (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+    };
+    let (a, b) = (rms(&tip_x1_run(2.5e-3)), rms(&tip_x1_run(1.25e-3)));
+    assert!(((a - b) / b).abs() < 1e-3, "RMS of tip x1 over 10-30 s: {a} at 2.5 ms, {b} at 1.25 ms");
+}

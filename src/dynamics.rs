@@ -642,23 +642,22 @@ impl System {
         let new = old.updated(&node(0, 0.0), &node(nodes - 1, b.length), rates);
         let dtheta = spurrier(&(old.r.transpose() * new.r));
         let shift = node(0, 0.0).x;
+        let map = old.rates_map(&new);
         let mut y2v = y2.as_mut().subrows_mut(0, nf);
         for j in 0..nodes {
             let s3 = b.mesh.node_s3(j);
             let m = node(j, s3);
-            let (p, v, a) = old.point_kinematics(&m);
-            let (q, wq, aq) = old.point_rotation(&m);
-            let m2 = new.relative_motion(&p, &v, &a, &q, &wq, &aq);
+            let [xd2, xdd2, phid2, phidd2] = map.apply(&m);
             let sv = Vector3::new(0.0, 0.0, s3);
             let u = m.x - sv - shift - dtheta.cross(&sv);
             let phi = m.phi - dtheta;
             for c in 0..3 {
                 y2v[(6 * j + c, 0)] = u[c];
-                y2v[(6 * j + c, 1)] = m2.xd[c];
-                y2v[(6 * j + c, 2)] = m2.xdd[c];
+                y2v[(6 * j + c, 1)] = xd2[c];
+                y2v[(6 * j + c, 2)] = xdd2[c];
                 y2v[(6 * j + 3 + c, 0)] = phi[c];
-                y2v[(6 * j + 3 + c, 1)] = m2.phid[c];
-                y2v[(6 * j + 3 + c, 2)] = m2.phidd[c];
+                y2v[(6 * j + 3 + c, 1)] = phid2[c];
+                y2v[(6 * j + 3 + c, 2)] = phidd2[c];
             }
         }
         // Back to the body's coordinates; for a reduced body the M-orthogonal projection that keeps the

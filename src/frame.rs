@@ -68,6 +68,37 @@ pub struct NodeMotion {
     pub phidd: Vector3<f64>,
 }
 
+/// The relative rates of a body point re-expressed from one frame in another (`Frame::rates_map`):
+/// x' = d0 + Q x, ẋ' = R'ᵀ(v − v_c') − ω̃' x', ẍ' = R'ᵀ(a − a_c') − (α̃' + ω̃'²) x' − 2 ω̃' ẋ',
+/// φ̇' = Q (ω + φ̇) − ω', φ̈' = Q (α + ω × φ̇ + φ̈) − α' − ω' × φ̇', with Q = R'ᵀ R.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RatesMap {
+    q: Matrix3<f64>,
+    qw: Matrix3<f64>,
+    qa: Matrix3<f64>,
+    wn: Matrix3<f64>,
+    an: Matrix3<f64>,
+    d0: Vector3<f64>,
+    dv: Vector3<f64>,
+    da: Vector3<f64>,
+    om: Vector3<f64>,
+    al: Vector3<f64>,
+    om_new: Vector3<f64>,
+    al_new: Vector3<f64>,
+}
+
+impl RatesMap {
+    /// (ẋ', ẍ', φ̇', φ̈') in the new frame of a point with relative motion m in the old one.
+    pub fn apply(&self, m: &NodeMotion) -> [Vector3<f64>; 4] {
+        let x2 = self.d0 + self.q * m.x;
+        let xd2 = self.dv + self.qw * m.x + self.q * m.xd - self.wn * x2;
+        let xdd2 = self.da + self.qa * m.x + 2.0 * (self.qw * m.xd) + self.q * m.xdd - self.an * x2 - 2.0 * (self.wn * xd2);
+        let phid2 = self.q * (self.om + m.phid) - self.om_new;
+        let phidd2 = self.q * (self.al + self.om.cross(&m.phid) + m.phidd) - self.al_new - self.om_new.cross(&phid2);
+        [xd2, xdd2, phid2, phidd2]
+    }
+}
+
 /// Where an updated frame takes its origin acceleration a_c and angular acceleration α from. The
 /// frame's rates are a free choice (the body's motion is re-expressed exactly in any frame); they only
 /// need to follow the body smoothly.
@@ -157,6 +188,28 @@ impl Frame {
         NodeMotion { x, xd, xdd, phi, phid, phidd }
     }
 
+    /// The map of relative rates from this frame to `new` (`relative_motion` of `point_kinematics` and
+    /// `point_rotation`, without the orientations), formed once for all the nodes of a body.
+    pub fn rates_map(&self, new: &Frame) -> RatesMap {
+        let rt = new.r.transpose();
+        let q = rt * self.r;
+        let (w, al) = (skew(&self.omega), skew(&self.alpha));
+        RatesMap {
+            q,
+            qw: q * w,
+            qa: q * (al + w * w),
+            wn: skew(&new.omega),
+            an: skew(&new.alpha) + skew(&new.omega) * skew(&new.omega),
+            d0: rt * (self.xc - new.xc),
+            dv: rt * (self.vc - new.vc),
+            da: rt * (self.ac - new.ac),
+            om: self.omega,
+            al: self.alpha,
+            om_new: new.omega,
+            al_new: new.alpha,
+        }
+    }
+
     /// The updated frame from the motion of boundary nodes A and B (Eqs. 41-54): origin at A, x3 along
     /// the chord A→B, mean twist about it, ω from B's velocity; a_c and α as `rates` says. `self` is
     /// the frame predicted over the step (or already updated in it). Returns the new frame.
@@ -208,6 +261,22 @@ impl Frame {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rates_map_equals_fixed_frame_kinematics_and_back() {
+        // Independent route: fixed-frame kinematics of the point in the old frame, then its relative
+        // motion in the new one (Eqs. 2, 5, 6 and their inverse).
+        let old = Frame { xc: Vector3::new(0.3, -1.0, 2.0), vc: Vector3::new(0.5, 2.0, -1.0), ac: Vector3::new(-3.0, 0.4, 9.0), r: rodrigues(&Vector3::new(0.4, -0.2, 1.1)), omega: Vector3::new(1.6, 0.1, -0.05), alpha: Vector3::new(0.2, -0.3, 0.1) };
+        let new = Frame { xc: Vector3::new(0.31, -0.98, 2.02), vc: Vector3::new(0.45, 2.1, -0.9), ac: Vector3::new(-2.5, 0.6, 8.0), r: rodrigues(&Vector3::new(0.42, -0.19, 1.13)), omega: Vector3::new(1.55, 0.12, -0.02), alpha: Vector3::new(0.25, -0.2, 0.05) };
+        let m = NodeMotion { x: Vector3::new(0.02, -0.01, 11.2), xd: Vector3::new(0.3, -0.2, 0.01), xdd: Vector3::new(-1.0, 2.0, 0.1), phi: Vector3::new(0.01, -0.02, 0.005), phid: Vector3::new(0.1, 0.2, -0.3), phidd: Vector3::new(-0.5, 0.4, 0.7) };
+        let (p, v, a) = old.point_kinematics(&m);
+        let (q, wq, aq) = old.point_rotation(&m);
+        let want = new.relative_motion(&p, &v, &a, &q, &wq, &aq);
+        let got = old.rates_map(&new).apply(&m);
+        for (g, w) in got.iter().zip([want.xd, want.xdd, want.phid, want.phidd]) {
+            assert!((g - w).norm() <= 1e-12 * (1.0 + w.norm()), "{g} against {w}");
+        }
+    }
 
     #[test]
     fn spurrier_inverts_rodrigues_up_to_pi() {

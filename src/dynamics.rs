@@ -488,7 +488,10 @@ impl System {
         let nd = self.model.n_dof();
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
         s.lam.iter_mut().for_each(|v| *v = 0.0);
-        if self.settings.update_frames {
+        // An undeformed blade at rest is aligned with its frames by construction; the update would
+        // only add round-off to z (and an initial pitch or hub pose needs z exactly zero).
+        let deformed = s.z.iter().chain(s.zd.iter()).any(|v| *v != 0.0);
+        if self.settings.update_frames && deformed {
             for k in 0..self.model.bodies.len() {
                 self.update_frame(k, s, FrameRates::Held);
             }

@@ -265,8 +265,8 @@ impl Model {
     /// Moment on the hub about the root point of the multiplier λ of a row against the hub: λ (R* n × m)
     /// for a rotation row; for a hinge root row (force λ e_k on the hub at the root, its φ gradient a
     /// moment on the blade), −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
-    pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], z: &[f64], hub: &HubPose) -> Vector3<f64> {
-        let ends = &self.ends(z);
+    /// `ends` are the boundary nodes of the state (`fill_ends`).
+    pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], ends: &Ends, hub: &HubPose) -> Vector3<f64> {
         match &self.rows[i] {
             Row::RootOnHub { a, k, arm, spinning: false } => {
                 let e3 = self.node_vector(*a, &Vector3::z(), frames, ends).1;

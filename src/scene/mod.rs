@@ -484,13 +484,14 @@ impl Scene {
         let pose = s.hub_pose();
         // The rotor axis: the hub's x1, through the hub centre.
         let axis = pose.r * Vector3::x();
+        let ends = m.ends(&s.z);
         for (i, row) in m.rows.iter().enumerate() {
             match row {
                 Row::RootOnHub { k, .. } => {
                     force[*k] = s.lam[i];
-                    moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, &pose);
+                    moment += m.hub_moment(i, s.lam[i], &s.frames, &ends, &pose);
                 }
-                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &s.z, &pose),
+                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &ends, &pose),
                 _ => {}
             }
         }

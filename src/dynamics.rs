@@ -96,6 +96,18 @@ pub struct State {
 }
 
 impl State {
+    /// Makes this state a copy of `o`, reusing this one's vectors (no allocation once they have the size).
+    pub fn assign_from(&mut self, o: &State) {
+        let (mut frames, mut z, mut zd, mut zdd, mut lam) = (std::mem::take(&mut self.frames), std::mem::take(&mut self.z), std::mem::take(&mut self.zd), std::mem::take(&mut self.zdd), std::mem::take(&mut self.lam));
+        frames.clone_from(&o.frames);
+        z.clone_from(&o.z);
+        zd.clone_from(&o.zd);
+        zdd.clone_from(&o.zdd);
+        lam.clone_from(&o.lam);
+        // Every other field is Copy (the compiler checks that here).
+        *self = State { frames, z, zd, zdd, lam, ..*o };
+    }
+
     /// Flattens the state (for FMU state serialization).
     pub fn to_vec(&self) -> Vec<f64> {
         let mut v = vec![self.t, self.frames.len() as f64, self.z.len() as f64, self.lam.len() as f64];
@@ -197,6 +209,8 @@ pub struct System {
     /// Frame-update work storage: FE values of (z, ż, z̈) before and after, and reduced columns.
     /// Newton increment work vector.
     dz: Vec<f64>,
+    /// States no longer needed (`recycle`), reused by `copy_of` so that a step allocates nothing.
+    spare: Vec<State>,
     /// The boundary nodes as the constraint rows read them, and Φ before a frame update, work storage.
     ends: Ends,
     phi_before: Vec<f64>,
@@ -217,7 +231,7 @@ impl System {
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -583,6 +597,24 @@ impl System {
         Ok(x)
     }
 
+    /// A copy of `s` in recycled storage when there is some.
+    pub fn copy_of(&mut self, s: &State) -> State {
+        match self.spare.pop() {
+            Some(mut c) => {
+                c.assign_from(s);
+                c
+            }
+            None => s.clone(),
+        }
+    }
+
+    /// Keeps a state that is no longer needed for `copy_of` (at most a few).
+    pub fn recycle(&mut self, s: State) {
+        if self.spare.len() < 4 {
+            self.spare.push(s);
+        }
+    }
+
     /// Returns the work vector lent out by `solve`.
     fn give_back(&mut self, dz: Vec<f64>) {
         self.dz = dz;
@@ -695,7 +727,7 @@ impl System {
         let dt = t_end - s0.t;
         let nm = self.settings.newmark;
         let (a0, a1) = nm.coefficients(dt);
-        let mut s = s0.clone();
+        let mut s = self.copy_of(s0);
         s.t = t_end;
         for f in s.frames.iter_mut() {
             f.predict(dt);
@@ -784,19 +816,18 @@ impl System {
             };
             s.residual = residual;
             // Frame updates (Section 4): every step by default, else when a gap exceeds the tolerance.
-            let gaps: Vec<f64> = (0..self.model.bodies.len()).map(|k| self.gap(k, &s.z)).collect();
-            s.gap = gaps.iter().copied().fold(0.0, f64::max);
+            s.gap = (0..self.model.bodies.len()).map(|k| self.gap(k, &s.z)).fold(0.0, f64::max);
             if !self.settings.update_frames {
                 break;
             }
             self.record_constraints(&s);
             let mut any = false;
-            for k in 0..gaps.len() {
-                let lk = self.model.bodies[k].length;
+            for k in 0..self.model.bodies.len() {
+                let (gap, lk) = (self.gap(k, &s.z), self.model.bodies[k].length);
                 let need = if self.settings.frame_update_tol == 0.0 {
-                    !updated_once || gaps[k] > self.settings.frame_gap_tol * lk
+                    !updated_once || gap > self.settings.frame_gap_tol * lk
                 } else {
-                    gaps[k] > self.settings.frame_update_tol
+                    gap > self.settings.frame_update_tol
                 };
                 if need {
                     let rates = if self.settings.paper_frame_rates { FrameRates::NodeAccelerations } else { FrameRates::StepDifferences { dt } };

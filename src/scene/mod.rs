@@ -402,7 +402,7 @@ impl Scene {
         let (hx0, ht0) = (self.state.hub_x, self.state.hub_theta);
         let (hx1, ht1) = (Vector3::from(inputs.hub_x), Vector3::from(inputs.hub_theta));
         let _ = dt;
-        let mut s = self.state.clone();
+        let mut s = self.sys.copy_of(&self.state);
         let (mut iters, mut updates) = (0, 0);
         for k in 0..n {
             let t_end = if regular {
@@ -414,14 +414,16 @@ impl Scene {
             };
             let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
             let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t), hub_x_end: hx0 + (hx1 - hx0) * frac(t), hub_theta_end: ht0 + (ht1 - ht0) * frac(t) };
-            s = self.substep(&s, t_end, &si, 0)?;
+            let next = self.substep(&s, t_end, &si, 0)?;
+            self.sys.recycle(std::mem::replace(&mut s, next));
             iters += s.iterations;
             updates += s.updates;
         }
         s.iterations = iters;
         s.updates = updates;
         self.update_azimuth(&mut s);
-        self.state = s;
+        let old = std::mem::replace(&mut self.state, s);
+        self.sys.recycle(old);
         Ok(())
     }
 

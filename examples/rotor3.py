@@ -21,11 +21,15 @@ import argparse
 import math
 import pathlib
 import shutil
+import sys
 import tempfile
 
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "python"))
+from flexblade_fmi import set_values  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 READ = ["root.F1", "root.F2", "root.F3", "root.M1", "root.M2", "root.M3", "root.M_flap", "root.M_edge",
@@ -47,16 +51,7 @@ class Blade:
         self.vr = [self.vars[n].valueReference for n in READ]
 
     def set(self, values):
-        for name, value in values.items():
-            v = self.vars[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                self.fmu.setString([v.valueReference], [value])
+        set_values(self.fmu, self.vars, values)
 
     def read(self):
         return dict(zip(READ, self.fmu.getReal(self.vr)))

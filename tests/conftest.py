@@ -1,17 +1,20 @@
 """Shared fixtures of the fmpy end-to-end suite: the packaged FMU, its model description, a log capture,
 low-level instances and a plain co-simulation loop used as the reference of the equivalence tests."""
 
-import ctypes
 import itertools
 import os
 import pathlib
 import shutil
+import sys
 import tempfile
 
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "python"))
+from flexblade_fmi import logger_callbacks, set_values  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU = pathlib.Path(os.environ.get("FLEXBLADE_FMU", ROOT / "target" / "fmu" / "flexblade.fmu"))
@@ -99,16 +102,7 @@ _NAMES = itertools.count()
 
 
 def _callbacks():
-    from fmpy.fmi1 import calloc, free
-    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
-                           fmi2CallbackLoggerTYPE)
-    from fmpy.logging import addLoggerProxy
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(_ROUTER)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(ctypes.byref(callbacks))
-    return callbacks
+    return logger_callbacks(_ROUTER)
 
 
 class Instance:
@@ -125,16 +119,7 @@ class Instance:
         self.vars = {v.name: v for v in md.modelVariables}
 
     def set(self, values):
-        for name, value in values.items():
-            v = self.vars[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                self.fmu.setString([v.valueReference], [value])
+        set_values(self.fmu, self.vars, values)
 
     def get(self, name):
         v = self.vars[name]

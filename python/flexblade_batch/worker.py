@@ -9,13 +9,13 @@ per worker, or an in-process cluster).
 """
 
 import atexit
-import ctypes
 import itertools
 import os
 import shutil
 import tempfile
 import threading
 import time
+from flexblade_fmi import logger_callbacks
 
 _LOCK = threading.Lock()
 _EXTRACTED = {}  # fmu sha256 -> (unzipdir, model description)
@@ -62,16 +62,7 @@ _ROUTER = _Router()
 
 
 def _callbacks():
-    from fmpy.fmi1 import calloc, free
-    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
-                           fmi2CallbackLoggerTYPE)
-    from fmpy.logging import addLoggerProxy
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(_ROUTER)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(ctypes.byref(callbacks))
-    return callbacks
+    return logger_callbacks(_ROUTER)
 
 
 def _message(log, exc):

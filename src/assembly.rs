@@ -87,6 +87,13 @@ impl Ends {
     }
 }
 
+/// The gradient of a position row with respect to the u_k of its own node.
+fn unit(k: usize) -> [f64; 6] {
+    let mut g = [0.0; 6];
+    g[k] = 1.0;
+    g
+}
+
 /// One constraint row evaluated: value and gradient (with respect to u and φ) at one or two nodes.
 pub struct RowEval {
     pub value: f64,
@@ -211,34 +218,34 @@ impl Model {
     pub fn eval_row_at(&self, i: usize, frames: &[Frame], ends: &Ends, hub: &HubPose) -> RowEval {
         match &self.rows[i] {
             Row::Position { a, b, k } => {
-                let mut value = self.node_position(*a, frames, ends)[*k];
                 let ra = frames[a.body].r;
-                let ga = [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], 0.0, 0.0, 0.0];
+                let mut d = self.node_position(*a, frames, ends);
                 let gb = match b {
                     Some(b) => {
-                        value -= self.node_position(*b, frames, ends)[*k];
-                        let rb = frames[b.body].r;
-                        (Some(*b), [-rb[(*k, 0)], -rb[(*k, 1)], -rb[(*k, 2)], 0.0, 0.0, 0.0])
+                        d -= self.node_position(*b, frames, ends);
+                        let rab = ra.transpose() * frames[b.body].r;
+                        (Some(*b), [-rab[(*k, 0)], -rab[(*k, 1)], -rab[(*k, 2)], 0.0, 0.0, 0.0])
                     }
                     None => (None, [0.0; 6]),
                 };
-                RowEval { value, grads: [(Some(*a), ga), gb] }
+                RowEval { value: ra.column(*k).dot(&d), grads: [(Some(*a), unit(*k)), gb] }
             }
             Row::RootOnHub { a, k, arm, spinning: true } => {
                 let at = hub.x + hub.spin_vector() * *arm;
-                let value = self.node_position(*a, frames, ends)[*k] - at[*k];
-                let ra = frames[a.body].r;
-                RowEval { value, grads: [(Some(*a), [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], 0.0, 0.0, 0.0]), (None, [0.0; 6])] }
+                let value = frames[a.body].r.column(*k).dot(&(self.node_position(*a, frames, ends) - at));
+                RowEval { value, grads: [(Some(*a), unit(*k)), (None, [0.0; 6])] }
             }
             Row::RootOnHub { a, k, arm, spinning: false } => {
-                // δ(R exp(φ̃) e3) ≈ R (δφ × n*) as for the rotation rows, so ∂/∂φ of −arm (R n*)_k
-                // is arm (R [n*]×)_k.
-                let (n, rn) = self.node_vector(*a, &Vector3::z(), frames, ends);
-                let value = self.node_position(*a, frames, ends)[*k] - hub.x[*k] - arm * rn[*k];
+                // δ(R exp(φ̃) e3) ≈ R (δφ × n*), so ∂/∂φ of −arm n*_k (the arm in frame components)
+                // is arm ([n*]×)_k.
+                let (n, _) = self.node_vector(*a, &Vector3::z(), frames, ends);
                 let ra = frames[a.body].r;
+                let value = ra.column(*k).dot(&(self.node_position(*a, frames, ends) - hub.x)) - arm * n[*k];
                 let cross = nalgebra::Matrix3::new(0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0);
-                let rc = ra * cross;
-                let ga = [ra[(*k, 0)], ra[(*k, 1)], ra[(*k, 2)], arm * rc[(*k, 0)], arm * rc[(*k, 1)], arm * rc[(*k, 2)]];
+                let mut ga = unit(*k);
+                for c in 0..3 {
+                    ga[3 + c] = arm * cross[(*k, c)];
+                }
                 RowEval { value, grads: [(Some(*a), ga), (None, [0.0; 6])] }
             }
             Row::Orientation { a, na, b } => {
@@ -262,6 +269,15 @@ impl Model {
         }
     }
 
+    /// Force on the hub, fixed components, of the multiplier λ of a root position row: λ along the
+    /// row's axis, the k-th axis of the root body's frame; zero for the other rows.
+    pub fn hub_force(&self, i: usize, lambda: f64, frames: &[Frame]) -> Vector3<f64> {
+        match &self.rows[i] {
+            Row::RootOnHub { a, k, .. } | Row::Position { a, b: None, k } => frames[a.body].r.column(*k) * lambda,
+            _ => Vector3::zeros(),
+        }
+    }
+
     /// Moment on the hub about the root point of the multiplier λ of a row against the hub: λ (R* n × m)
     /// for a rotation row; for a hinge root row (force λ e_k on the hub at the root, its φ gradient a
     /// moment on the blade), −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
@@ -270,9 +286,7 @@ impl Model {
         match &self.rows[i] {
             Row::RootOnHub { a, k, arm, spinning: false } => {
                 let e3 = self.node_vector(*a, &Vector3::z(), frames, ends).1;
-                let mut ek = Vector3::zeros();
-                ek[*k] = 1.0;
-                e3.cross(&ek) * (-arm * lambda)
+                e3.cross(&frames[a.body].r.column(*k).into_owned()) * (-arm * lambda)
             }
             Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
                 let va = self.node_vector(*a, &self.root_vector(na, b, hub.pitch), frames, ends).1;

@@ -36,6 +36,8 @@ pub struct Settings {
     pub force_scale: f64,
     /// Inertia J_hub of a rigid hub about x̄1 that turns with the root node (the hinge), kg m².
     pub hub_inertia: f64,
+    /// Keep K̂'s factorization across steps of equal length (`REFACTOR_CONTRACTION`).
+    pub reuse_factorization: bool,
 }
 
 /// A force applied at a fixed material point of one body.
@@ -93,19 +95,59 @@ pub struct State {
     /// The inputs of the last step (F_ext, root torque), for outputs.
     pub f_ext: Vector3<f64>,
     pub root_torque: f64,
+    /// Where the Newton iteration matrix K̂ that the next step starts from was assembled
+    /// (`KSource`); none before the first step.
+    pub k_source: Option<Box<KSource>>,
+}
+
+/// The iterate and step length K̂ was last assembled and factorized at: K̂ is a function of them
+/// alone, so a state that carries its source continues exactly (bit for bit) in any instance, which
+/// rebuilds that factorization when its own is another (`System::step`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct KSource {
+    pub dt: f64,
+    /// The iterate (its own `k_source` is none).
+    pub state: State,
 }
 
 impl State {
     /// Makes this state a copy of `o`, reusing this one's vectors (no allocation once they have the size).
     pub fn assign_from(&mut self, o: &State) {
         let (mut frames, mut z, mut zd, mut zdd, mut lam) = (std::mem::take(&mut self.frames), std::mem::take(&mut self.z), std::mem::take(&mut self.zd), std::mem::take(&mut self.zdd), std::mem::take(&mut self.lam));
+        let mut k_source = self.k_source.take();
         frames.clone_from(&o.frames);
         z.clone_from(&o.z);
         zd.clone_from(&o.zd);
         zdd.clone_from(&o.zdd);
         lam.clone_from(&o.lam);
+        match (&mut k_source, &o.k_source) {
+            (Some(mine), Some(theirs)) => {
+                mine.dt = theirs.dt;
+                mine.state.assign_from(&theirs.state);
+            }
+            (_, theirs) => k_source = theirs.clone(),
+        }
         // Every other field is Copy (the compiler checks that here).
-        *self = State { frames, z, zd, zdd, lam, ..*o };
+        *self = State { frames, z, zd, zdd, lam, k_source, ..*o };
+    }
+
+    /// Records this iterate as the source of K̂ for steps of length dt (no allocation once recorded).
+    fn record_k_source(&mut self, dt: f64) {
+        let mut src = self.k_source.take();
+        match &mut src {
+            Some(b) => {
+                b.dt = dt;
+                b.state.assign_from(self);
+            }
+            None => src = Some(Box::new(KSource { dt, state: self.clone() })),
+        }
+        // Sources compare by value (`System::step`); the diagnostics K̂ does not depend on are
+        // cleared (the first frame round of a step leaves `residual` NaN, which equals nothing).
+        if let Some(b) = &mut src {
+            b.state.residual = 0.0;
+            b.state.gap = 0.0;
+        }
+        self.k_source = src;
     }
 
     /// Flattens the state (for FMU state serialization).
@@ -119,18 +161,37 @@ impl State {
         }
         v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
         v.extend(self.hub_x.iter().chain(self.hub_theta.iter()));
+        match &self.k_source {
+            Some(k) => {
+                v.extend([1.0, k.dt]);
+                v.extend(k.state.to_vec());
+            }
+            None => v.push(0.0),
+        }
         v
     }
 
     /// Inverse of `to_vec`, checked against the expected dimensions.
     pub fn from_vec(v: &[f64], frames: usize, n: usize, nc: usize) -> Result<State, String> {
-        let want = 4 + 24 * frames + 3 * n + nc + 22;
-        if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 {
+        let base = 4 + 24 * frames + 3 * n + nc + 22;
+        let flag = v.get(base).copied();
+        let want = base + if flag == Some(1.0) { 2 + base + 1 } else { 1 };
+        if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 || !matches!(flag, Some(0.0) | Some(1.0)) {
             return Err(format!("state has {} numbers for dimensions {:?}; this model needs {want}", v.len(), v.get(1..4)));
         }
         if v.iter().any(|x| !x.is_finite()) {
             return Err("state holds non-finite numbers".into());
         }
+        let k_source = match flag {
+            Some(1.0) => {
+                let state = State::from_vec(&v[base + 2..], frames, n, nc)?;
+                if state.k_source.is_some() || !(v[base + 1] > 0.0) {
+                    return Err("state holds a malformed K̂ source".into());
+                }
+                Some(Box::new(KSource { dt: v[base + 1], state }))
+            }
+            _ => None,
+        };
         let mut it = v[4..].iter().copied();
         let mut take = |k: usize| -> Vec<f64> { (&mut it).take(k).collect() };
         let mut fr = Vec::with_capacity(frames);
@@ -164,6 +225,7 @@ impl State {
             pitch: s[15],
             hub_x: Vector3::new(s[16], s[17], s[18]),
             hub_theta: Vector3::new(s[19], s[20], s[21]),
+            k_source,
         })
     }
 
@@ -194,6 +256,41 @@ fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
     cols
 }
 
+/// Modified Newton refactorizes K̂ when an iteration reduces the increment by less than this factor.
+///
+/// K̂ is kept across steps (`Settings::reuse_factorization`) and refactorized only when the
+/// contraction shows it has drifted: with the constraint rows in body axes (`assembly::Row`) it
+/// changes by about 1e-7 per step in the Section 5 scene, and what drifts over many steps is ω in
+/// G, D and Kg. Measured over that scene (callgrind, 30 s, instructions in the step): 0.25 (the
+/// earlier in-step value) let the stale K̂ contract by 0.05-0.2 per iteration; 0.05 costs 473 M for
+/// the 33-DOF model (624 M refactorizing every step; 0.01: 490 M) and 1293 M for the full model
+/// (2061 M; 0.01: 1275 M).
+pub const REFACTOR_CONTRACTION: f64 = 0.05;
+
+/// The K̂ source (`KSource`) the work storage holds factorized. A clone holds none (`SparseKkt`'s
+/// clone has no factors until it refactorizes).
+#[derive(Debug, Default)]
+struct Factored(Option<KSource>);
+
+impl Clone for Factored {
+    fn clone(&self) -> Self {
+        Factored(None)
+    }
+}
+
+impl Factored {
+    /// Records k as what is factorized (no allocation once recorded).
+    fn set(&mut self, k: &KSource) {
+        match &mut self.0 {
+            Some(mine) => {
+                mine.dt = k.dt;
+                mine.state.assign_from(&k.state);
+            }
+            None => self.0 = Some(k.clone()),
+        }
+    }
+}
+
 /// The model with its loads and settings, plus reusable work storage.
 #[derive(Debug, Clone)]
 pub struct System {
@@ -211,6 +308,11 @@ pub struct System {
     dz: Vec<f64>,
     /// States no longer needed (`recycle`), reused by `copy_of` so that a step allocates nothing.
     spare: Vec<State>,
+    /// What K̂'s factorization holds now, when a step made it (`step` reuses it); none after any
+    /// other factorization (`initialize`).
+    factored: Factored,
+    /// Factorizations of K̂ so far (a diagnostic of the reuse policy).
+    pub factorizations: u64,
     /// The boundary nodes as the constraint rows read them, and Φ before a frame update, work storage.
     ends: Ends,
     phi_before: Vec<f64>,
@@ -231,7 +333,7 @@ impl System {
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored(None), factorizations: 0, ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -500,6 +602,7 @@ impl System {
     /// their dephasing made tip x̄1(2 s) wander by ±3e-7 m between Δt = 2.5e-3 and 3e-5 s.)
     pub fn initialize(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
         let nd = self.model.n_dof();
+        self.factored = Factored(None);
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
         s.lam.iter_mut().for_each(|v| *v = 0.0);
         // An undeformed blade at rest is aligned with its frames by construction; the update would
@@ -576,6 +679,7 @@ impl System {
 
     /// Factorizes K̂ as last assembled.
     fn factorize(&mut self) -> Result<(), SolverError> {
+        self.factorizations += 1;
         self.kkt.as_mut().expect("K̂ storage").factorize().map_err(|e| SolverError::step(0.0, e))
     }
 
@@ -723,7 +827,41 @@ impl System {
 
     /// Advances the state by one step of length dt to t_end (Section 4). On error the input state is
     /// untouched (the step works on a copy).
+    ///
+    /// The step starts from the K̂ factorization the step start's state names (`State::k_source`)
+    /// when it holds for this dt (`Settings::reuse_factorization`), rebuilt if this instance holds
+    /// another; a step that fails from it is retried from a fresh one, so that reuse never turns a
+    /// step that converges into one that does not.
     pub fn step(&mut self, s0: &State, t_end: f64, inputs: &StepInputs) -> Result<State, SolverError> {
+        // Steps of one length differ in t_end − t by round-off, which K̂ does not see.
+        let dt = t_end - s0.t;
+        let source = s0.k_source.as_deref().filter(|k| self.settings.reuse_factorization && (k.dt - dt).abs() <= 1e-9 * dt);
+        let reuse = match source {
+            Some(k) if self.factored.0.as_ref() == Some(k) => true,
+            Some(k) => {
+                self.rebuild_factors(k, inputs).is_ok()
+            }
+            None => false,
+        };
+        match self.attempt(s0, t_end, inputs, !reuse) {
+            Err(_) if reuse => self.attempt(s0, t_end, inputs, true),
+            r => r,
+        }
+    }
+
+    /// Assembles and factorizes K̂ at its source, as the step that recorded it did.
+    fn rebuild_factors(&mut self, k: &KSource, inputs: &StepInputs) -> Result<(), SolverError> {
+        self.factored = Factored(None);
+        let (a0, a1) = self.settings.newmark.coefficients(k.dt);
+        self.form_matrices(&k.state.frames);
+        self.residual(&k.state, inputs, (a0, a1, 1.0), true);
+        self.factorize()?;
+        self.factored.set(k);
+        Ok(())
+    }
+
+    /// One try of `step`, from a fresh factorization of K̂ or the kept one.
+    fn attempt(&mut self, s0: &State, t_end: f64, inputs: &StepInputs, fresh: bool) -> Result<State, SolverError> {
         let dt = t_end - s0.t;
         let nm = self.settings.newmark;
         let (a0, a1) = nm.coefficients(dt);
@@ -748,7 +886,7 @@ impl System {
         let mut updates = 0;
         let mut last_dz = f64::INFINITY;
         let mut prev_dz;
-        let mut refactor = true;
+        let mut refactor = fresh;
         let mut updated_once = false;
         let every_step = self.settings.update_frames && self.settings.frame_update_tol == 0.0;
         let fail = |t: f64, msg: String| SolverError::step(t, msg);
@@ -762,7 +900,10 @@ impl System {
                 // when the iteration contracts slowly; the residual always uses the current matrices.
                 let phi = self.residual(&s, inputs, (a0, a1, 1.0), refactor);
                 if refactor {
+                    self.factored = Factored(None);
+                    s.record_k_source(dt);
                     self.factorize().map_err(|e| fail(t_end, e.to_string()))?;
+                    self.factored.set(s.k_source.as_deref().expect("recorded"));
                     refactor = false;
                 }
                 if !phi.is_finite() || self.rhs.iter().any(|v| !v.is_finite()) {
@@ -788,7 +929,7 @@ impl System {
                 let dzz = (dot(&dz[..nd], &dz[..nd]).sqrt() - 1e2 * f64::EPSILON * len).max(0.0);
                 let dl = (dot(&dz[nd..], &dz[nd..]).sqrt() - 1e3 * f64::EPSILON * self.cscale * len).max(0.0);
                 last_dz = (dzz / zn).max(dl / ln);
-                if have_increment && last_dz > 0.25 * prev_dz {
+                if have_increment && last_dz > REFACTOR_CONTRACTION * prev_dz {
                     refactor = true;
                 }
                 self.give_back(dz);
@@ -860,7 +1001,6 @@ impl System {
         s.work_damp += 0.5 * (s0.power_damp + pd) * dt;
         s.power_ext = pe;
         s.power_damp = pd;
-        let _ = nd;
         Ok(s)
     }
 }

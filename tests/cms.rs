@@ -108,9 +108,12 @@ fn ritz_property_frequencies_fall_as_modes_are_added() {
 #[test]
 fn complete_basis_reproduces_the_full_model() {
     // modes = all: the basis is a constant change of coordinates, so the Section 5 response agrees
-    // with the full FE model to the Newton tolerance (checked to 1e-6 of the signal's maximum).
+    // with the full FE model to the Newton tolerance (checked to 1e-6 of the signal's maximum). Both
+    // refactorize K̂ at every step, so that the solver takes the same path in both coordinates: the
+    // reuse policy refactorizes when an increment's norm contracts slowly, and norms are not invariant
+    // under the change of coordinates; what reuse changes is bounded in tests/factor_reuse.rs.
     for red in [Reduction::FixedFixed, Reduction::FixedFree] {
-        let base = SceneConfig { newton_tol: 1e-12, ..SceneConfig::full_fe() };
+        let base = SceneConfig { newton_tol: 1e-12, reuse_factorization: false, ..SceneConfig::full_fe() };
         let mut a = Scene::new(&base).unwrap();
         let mut b = Scene::new(&SceneConfig { reduction: red, modes: "all".into(), ..base.clone() }).unwrap();
         assert_eq!(b.n_dof(), 132);

@@ -146,6 +146,10 @@ pub struct SceneConfig {
     /// hinge root joint: a clamped or driven hub's motion is prescribed, so its inertia would do
     /// nothing. (default: 0)
     pub hub_inertia: f64,
+    /// Keep the Newton iteration matrix's factorization across steps and refactorize only when
+    /// Newton contracts slowly (`dynamics::REFACTOR_CONTRACTION`); false refactorizes at every step.
+    /// The solution is the same within the Newton tolerance. Not an FMU parameter. (default: true)
+    pub reuse_factorization: bool,
 }
 
 impl Default for SceneConfig {
@@ -182,6 +186,7 @@ impl Default for SceneConfig {
             hub_radius: 0.0,
             blade_length: 0.0,
             hub_inertia: 0.0,
+            reuse_factorization: true,
         }
     }
 }

@@ -127,8 +127,8 @@ impl Scene {
         let spinning = cfg.root_joint != RootJoint::Hinge;
         let mut rows: Vec<Row> = (0..3).map(|k| Row::RootOnHub { a: root, k, arm: hub, spinning }).collect();
         let (e1, e2, e3) = (Vector3::x(), Vector3::y(), Vector3::z());
-        rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e2) });
-        rows.push(Row::Orientation { a: root, na: e1, b: Partner::Hub(e3) });
+        rows.push(Row::Orientation { a: root, na: e2, b: Partner::Hub(e1) });
+        rows.push(Row::Orientation { a: root, na: e3, b: Partner::Hub(e1) });
         if cfg.root_joint != RootJoint::Hinge {
             rows.push(Row::Orientation { a: root, na: e2, b: Partner::SpinningHub });
         }
@@ -163,6 +163,7 @@ impl Scene {
             length,
             force_scale: mass * 1e-3,
             hub_inertia: cfg.hub_inertia,
+            reuse_factorization: cfg.reuse_factorization,
         };
 
         // Initial frames: rigidly rotated by azimuth0 and spinning at rotor_speed0 about x̄1.
@@ -197,6 +198,7 @@ impl Scene {
             gap: 0.0,
             f_ext: Vector3::zeros(),
             root_torque: 0.0,
+            k_source: None,
             pitch: 0.0,
             hub_x: Vector3::zeros(),
             hub_theta: Vector3::zeros(),
@@ -489,8 +491,8 @@ impl Scene {
         let ends = m.ends(&s.z);
         for (i, row) in m.rows.iter().enumerate() {
             match row {
-                Row::RootOnHub { k, .. } => {
-                    force[*k] = s.lam[i];
+                Row::RootOnHub { .. } => {
+                    force += m.hub_force(i, s.lam[i], &s.frames);
                     moment += m.hub_moment(i, s.lam[i], &s.frames, &ends, &pose);
                 }
                 Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &ends, &pose),

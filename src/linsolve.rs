@@ -4,7 +4,7 @@
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{LuSymbolicParams, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::linalg::lu::partial_pivoting::{factor as dense_factor, solve as dense_solve};
+use faer::linalg::lu::partial_pivoting::{factor as dense_factor, inverse as dense_inverse};
 use faer::{Conj, Mat, Par};
 
 /// Dense storage for small or dense systems (a reduced model's K̂ is full): assembled straight into
@@ -20,6 +20,9 @@ struct DenseLu {
     slots: Vec<usize>,
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
+    /// K̂⁻¹ from the factors (same stride), and the right-hand side while it is multiplied.
+    inv: Vec<f64>,
+    tmp: Vec<f64>,
 }
 
 /// K̂ with a fixed pattern. Entries are added in a fixed order (the assembly's), each to a
@@ -76,11 +79,11 @@ impl SparseKkt {
             symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
             dense_factor::lu_in_place_scratch::<usize, f64>(n, n, Par::Seq, Default::default()),
-            dense_solve::solve_in_place_scratch::<usize, f64>(n, 1, Par::Seq),
+            dense_inverse::inverse_scratch::<usize, f64>(n, Par::Seq),
         ]);
         let dense = use_dense.then(|| {
             let ld = n.next_multiple_of(8);
-            DenseLu { ld, lu: vec![0.0; ld * n], slots: order.iter().map(|&(i, j)| j * ld + i).collect(), perm: vec![0; n], perm_inv: vec![0; n] }
+            DenseLu { ld, lu: vec![0.0; ld * n], slots: order.iter().map(|&(i, j)| j * ld + i).collect(), perm: vec![0; n], perm_inv: vec![0; n], inv: vec![0.0; ld * n], tmp: vec![0.0; n] }
         });
         Ok(SparseKkt { n, mat, slots, cursor: 0, symbolic, numeric: NumericLu::new(), mem: MemBuffer::new(req), rhs: Mat::zeros(n, 1), dense })
     }
@@ -126,6 +129,17 @@ impl SparseKkt {
             let n = self.n;
             let lu = faer::MatMut::from_column_major_slice_with_stride_mut(&mut d.lu, n, n, d.ld);
             dense_factor::lu_in_place(lu, &mut d.perm, &mut d.perm_inv, Par::Seq, MemStack::new(&mut self.mem), Default::default());
+            // The solves then are one matrix-vector product each: with the factorization kept across
+            // steps (`dynamics::REFACTOR_CONTRACTION`) there are about 40 solves per factorization,
+            // and faer's triangular solves cost 16 k instructions at n = 44 against 2 k for the
+            // product (callgrind, Section 5 scene).
+            let lu = faer::MatRef::from_column_major_slice_with_stride(&d.lu, n, n, d.ld);
+            let perm = faer::perm::PermRef::new_checked(&d.perm, &d.perm_inv, n);
+            let inv = faer::MatMut::from_column_major_slice_with_stride_mut(&mut d.inv, n, n, d.ld);
+            dense_inverse::inverse(inv, lu, lu, perm, Par::Seq, MemStack::new(&mut self.mem));
+            if d.inv.iter().any(|v| !v.is_finite()) {
+                return Err("LU factorization failed: K̂ is singular".into());
+            }
             return Ok(());
         }
         self.symbolic
@@ -136,12 +150,13 @@ impl SparseKkt {
 
     /// Solves with the last factorization, in place.
     pub fn solve(&mut self, x: &mut [f64]) {
-        if let Some(d) = self.dense.as_ref() {
+        if let Some(d) = self.dense.as_mut() {
             let n = self.n;
-            let lu = faer::MatRef::from_column_major_slice_with_stride(&d.lu, n, n, d.ld);
-            let perm = faer::perm::PermRef::new_checked(&d.perm, &d.perm_inv, n);
-            let rhs = faer::MatMut::from_column_major_slice_mut(x, n, 1);
-            dense_solve::solve_in_place_with_conj(lu, lu, perm, Conj::No, rhs, Par::Seq, MemStack::new(&mut self.mem));
+            d.tmp.copy_from_slice(x);
+            let inv = faer::MatRef::from_column_major_slice_with_stride(&d.inv, n, n, d.ld);
+            let b = faer::MatRef::from_column_major_slice(&d.tmp, n, 1);
+            let out = faer::MatMut::from_column_major_slice_mut(x, n, 1);
+            faer::linalg::matmul::matmul(out, faer::Accum::Replace, inv, b, 1.0, Par::Seq);
             return;
         }
         for (i, v) in x.iter().enumerate() {

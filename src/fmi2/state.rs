@@ -96,7 +96,8 @@ impl Default for Core {
 }
 
 const MAGIC: &[u8; 8] = b"FLXBLDST";
-const VERSION: u32 = 1;
+/// 2: the state vector carries the source of its K̂ factorization (`State::k_source`).
+const VERSION: u32 = 2;
 
 /// FNV-1a, 64 bit: the checksum at the end of a serialized state.
 fn fnv1a_64(bytes: &[u8]) -> u64 {

@@ -107,14 +107,25 @@ impl ProfileMatrix {
 
     /// self = Σ c_k A_k, all on the same pattern.
     pub fn set_lincomb(&mut self, terms: &[(f64, &ProfileMatrix)]) {
-        self.val.iter_mut().for_each(|v| *v = 0.0);
-        for (c, a) in terms {
-            debug_assert!(self.same_pattern(a));
-            if *c != 0.0 {
-                for (v, x) in self.val.iter_mut().zip(&a.val) {
-                    *v += c * x;
-                }
+        // Four terms per pass over the values: the passes, not the arithmetic, cost (11 terms for K
+        // of a frame, callgrind: one pass per term was 13 % of the reduced Section 5 step).
+        debug_assert!(terms.iter().all(|(_, a)| self.same_pattern(a)));
+        let mut first = true;
+        for group in terms.chunks(4) {
+            let c = |k: usize| group.get(k).map_or(0.0, |t| t.0);
+            let a = |k: usize| group.get(k).map_or(&group[0].1.val[..], |t| &t.1.val[..]);
+            let (c0, c1, c2, c3) = (c(0), c(1), c(2), c(3));
+            let (a0, a1, a2, a3) = (a(0), a(1), a(2), a(3));
+            let it = self.val.iter_mut().zip(a0).zip(a1).zip(a2).zip(a3);
+            if first {
+                it.for_each(|((((v, x0), x1), x2), x3)| *v = c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3);
+            } else {
+                it.for_each(|((((v, x0), x1), x2), x3)| *v += c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3);
             }
+            first = false;
+        }
+        if first {
+            self.val.iter_mut().for_each(|v| *v = 0.0);
         }
     }
 
@@ -184,6 +195,36 @@ impl ProfileMatrix {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn set_lincomb_is_the_sum_of_its_terms_and_overwrites_everything() {
+        // Against the term-by-term sum, for counts around the four-term passes; the target starts NaN.
+        let mats: Vec<ProfileMatrix> = (0..11)
+            .map(|t| {
+                let mut m = ProfileMatrix::beam_zeros(3);
+                for i in 0..m.dim() {
+                    let (lo, hi) = m.row_range(i);
+                    for j in lo..hi {
+                        m.add(i, j, ((i * 13 + j * 5 + t * 7) % 11) as f64 - 5.0);
+                    }
+                }
+                m
+            })
+            .collect();
+        for count in [0, 1, 3, 4, 5, 8, 11] {
+            let terms: Vec<(f64, &ProfileMatrix)> = mats[..count].iter().enumerate().map(|(t, m)| (0.5 + t as f64, m)).collect();
+            let mut out = mats[0].clone();
+            out.val.iter_mut().for_each(|v| *v = f64::NAN);
+            out.set_lincomb(&terms);
+            for i in 0..out.dim() {
+                let (lo, hi) = out.row_range(i);
+                for j in lo..hi {
+                    let want: f64 = terms.iter().map(|(c, m)| c * m.get(i, j)).sum();
+                    assert!((out.get(i, j) - want).abs() <= 1e-12 * want.abs().max(1.0), "{count} terms at ({i}, {j}): {} vs {want}", out.get(i, j));
+                }
+            }
+        }
+    }
 
     #[test]
     fn kernels_agree_with_dense_algebra() {

@@ -35,6 +35,8 @@ fn main() {
         ("fixed-fixed 2 x 40 elements".into(), SceneConfig { elements: 40, ..SceneConfig::default() }),
         ("full FE, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..full.clone() }),
         ("fixed-fixed, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..SceneConfig::default() }),
+        ("full FE, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..full.clone() }),
+        ("fixed-fixed 3+12, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..SceneConfig::default() }),
     ];
     for (name, cfg) in cases {
         let dof = Scene::new(&cfg).map(|s| s.n_dof()).unwrap_or(0);

@@ -15,7 +15,8 @@ use nalgebra::Vector3;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
     pub newmark: Newmark,
-    /// Relative tolerance on the Newton increments; constraints are held to this times the blade length.
+    /// Relative tolerance on the error the Newton iteration leaves, estimated from the last increment
+    /// and the contraction (`System::attempt`); constraints are held to this times the blade length.
     pub newton_tol: f64,
     pub max_iterations: usize,
     pub update_frames: bool,
@@ -886,6 +887,7 @@ impl System {
         let mut updates = 0;
         let mut last_dz = f64::INFINITY;
         let mut prev_dz;
+        let mut step_prev_dz = f64::INFINITY;
         let mut refactor = fresh;
         let mut updated_once = false;
         let every_step = self.settings.update_frames && self.settings.frame_update_tol == 0.0;
@@ -932,6 +934,11 @@ impl System {
                 if have_increment && last_dz > REFACTOR_CONTRACTION * prev_dz {
                     refactor = true;
                 }
+                // Contraction of this increment against the step's previous one (across a frame
+                // update too, where the ratio also holds the update's change of the equations and so
+                // overestimates the contraction).
+                let theta = last_dz / step_prev_dz;
+                step_prev_dz = last_dz;
                 self.give_back(dz);
                 prev_dz = last_dz;
                 iterations += 1;
@@ -944,7 +951,11 @@ impl System {
                 // Converged when the increment is small and the corrected state meets the constraints;
                 // only the constraints need evaluating for that (the residual of the equations of
                 // motion enters through the increment).
-                if last_dz <= tol {
+                // The error left after an increment Δz of an iteration contracting by θ is about
+                // θ/(1 − θ) |Δz| (Hairer & Wanner, Solving ODEs II, Sec. IV.8, the stopping rule of
+                // simplified Newton in RADAU5); |Δz| ≤ tol alone over-solves by 1/θ.
+                let remaining = if theta < 0.5 { theta / (1.0 - theta) * last_dz } else { last_dz };
+                if remaining <= tol {
                     let phi = self.constraint_violation(&s);
                     if !phi.is_finite() {
                         return Err(fail(t_end, "the state became non-finite (the step diverged)".into()));

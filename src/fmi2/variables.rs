@@ -333,7 +333,7 @@ pub static VARIABLES: &[Variable] = &[
     var("modes", 5, NONE, Range::ANY, "Fixed-interface normal modes kept per reduced substructure, inner to outer: N integers, one integer for all, or 'all'. Empty: the paper's choice ('3,12' for reduction 1, '9,12' for reduction 2 with 2 substructures, otherwise 12 each). Unused with reduction 0", string!(cfg.modes)),
     var("alpha", 6, NONE, Range::closed(0.0, 0.5), "Newmark numerical damping alpha (Eq. 39)", real!(cfg.alpha)),
     var("dt", 7, S, Range::above(0.0), "Largest internal time step; a communication step h is split into ceil(h/dt - 1e-9) equal substeps", real!(cfg.dt)),
-    var("newton_tol", 8, NONE, Range::above(0.0), "Relative Newton tolerance on residual and increment", real!(cfg.newton_tol)),
+    var("newton_tol", 8, NONE, Range::above(0.0), "Relative Newton tolerance: on the error left after an increment (estimated from the contraction) and on the constraint residual, times the blade length", real!(cfg.newton_tol)),
     var("max_iterations", 9, NONE, Range::at_least(1.0), "Newton iteration cap per step (frame updates included)", int!(cfg.max_iterations)),
     var("damping_ratio", 10, NONE, Range::half_open(0.0, 1.0), "Stiffness-proportional structural damping ratio at damping_omega", real!(cfg.damping_ratio)),
     var("damping_omega", 11, RADS, Range::above(0.0), "Reference circular frequency of damping_ratio", real!(cfg.damping_omega)),

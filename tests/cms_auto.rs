@@ -129,3 +129,80 @@ fn modes_below_the_cutoff_are_always_kept() {
         assert!(k_fast[i] > k_loose[i], "substructure {}: {} kept at 62.8 rad/s, {} at 1.6 rad/s", i + 1, k_fast[i], k_loose[i]);
     }
 }
+
+#[test]
+fn tip_share_agrees_with_a_static_solve_of_the_whole_clamped_blade() {
+    // The weighting of the outermost substructure's tip estimate (cms::auto_count): its own static tip
+    // response hₑᵀ Kₑₑ⁻¹ fₑ and what truncation leaves of it (cms::output_residuals), over the whole
+    // blade's static tip x̄1 Gᵀ f (cms::tip_influence, the two substructures assembled). Independently:
+    // the whole blade built as ONE FE body of 20 elements (its own Kg integration), clamped at the
+    // root and LU-solved for each load pattern placed on its outer half; the outer substructure's
+    // Kₑₑ LU-solved for its own tip response. Agreement to 1e-9 (rounding of two dense solves).
+    let t = BladeTable::paper();
+    let q = Substructure::q3_at_root(&t, 22.4, 10, 2.24, 0.0, 0.0);
+    let bodies = [Substructure::fe(&t, 0.0, 10, 2.24, q, 0.0, 0.0), Substructure::fe(&t, 22.4, 10, 2.24, 0.0, 0.0, 0.0)];
+    let g = cms::tip_influence(&bodies, 1.6, true).unwrap();
+    let whole = Substructure::fe(&t, 0.0, 20, 2.24, 0.0, 0.0, 0.0);
+    let kw = cms::mode_stiffness(&whole, 1.6, true);
+    let nw = whole.n;
+    let lu_w = Mat::from_fn(nw - 6, nw - 6, |i, j| kw[(i + 6, j + 6)]).partial_piv_lu();
+    let blade_tip = |f: &[f64], off: usize| -> f64 {
+        let fv = Mat::from_fn(nw - 6, 1, |i, _| f.get((i + 6).wrapping_sub(off)).copied().unwrap_or(0.0));
+        lu_w.solve(&fv)[(nw - 12, 0)]
+    };
+    // Inner patterns too: the influence must hold on every substructure.
+    for (name, f) in cms::load_patterns(&bodies[0], None) {
+        let (a, b) = (g[0].iter().zip(&f).map(|(x, y)| x * y).sum::<f64>(), blade_tip(&f, 0));
+        assert!((a - b).abs() <= 1e-9 * b.abs(), "inner {name}: Gᵀf {a} against {b}");
+    }
+    let outer = &bodies[1];
+    let spec = ReductionSpec { interface: Interface::FixedFixed, modes: ModeSelection::All, omega_n: 1.6, geometric_stiffness: true, skip_torsion: false };
+    let modes = cms::interior_modes(outer, &spec, true).unwrap();
+    let ie = &modes.interior;
+    let ks = cms::mode_stiffness(outer, 1.6, true);
+    let lu_s = Mat::from_fn(ie.len(), ie.len(), |i, j| ks[(ie[i], ie[j])]).partial_piv_lu();
+    let tip_row = ie.iter().position(|&i| i == outer.n - 6).unwrap();
+    let mut h = vec![0.0; outer.n];
+    h[outer.n - 6] = 1.0;
+    let wl = 1.6;
+    let mut shares = vec![];
+    for (name, f) in cms::load_patterns(outer, Some(6.72)) {
+        let blade = blade_tip(&f, 60);
+        let gf: f64 = g[1].iter().zip(&f).map(|(x, y)| x * y).sum();
+        assert!((gf - blade).abs() <= 1e-9 * blade.abs(), "{name}: Gᵀf {gf} against the one-body solve {blade}");
+        let own = lu_s.solve(&Mat::from_fn(ie.len(), 1, |i, _| f[ie[i]]))[(tip_row, 0)];
+        let (d, own_modal) = cms::output_residuals(&modes, &f, &h, wl);
+        assert!((own_modal - own).abs() <= 1e-9 * own.abs(), "{name}: modal {own_modal} against the LU {own}");
+        // d_k = amp_k · max_{k' ≥ k} |own − Σ_{j < k'} (hᵀφ_j)(φ_jᵀf)/ω_j²|, the residual from the LU total.
+        let mut resid = vec![0.0; ie.len() + 1];
+        let mut head = 0.0;
+        for k in 0..=ie.len() {
+            resid[k] = (own - head).abs();
+            if k < ie.len() {
+                let a: f64 = (0..ie.len()).map(|r| modes.phi[(r, k)] * h[ie[r]]).sum();
+                let c: f64 = (0..ie.len()).map(|r| modes.phi[(r, k)] * f[ie[r]]).sum();
+                head += a * c / modes.lambda[k];
+            }
+        }
+        for k in [0, 1, 3, 9, 12, 24, 29, 45] {
+            let amp = 1.0 / (1.0 - (wl / modes.freqs[k]).powi(2)).abs();
+            let want = resid[k..].iter().cloned().fold(0.0, f64::max) * amp;
+            assert!((d[k] - want).abs() <= 1e-9 * own.abs(), "{name}, k = {k}: {} against {want}", d[k]);
+        }
+        assert!(d.windows(2).all(|w| w[1] <= w[0]), "{name}: the tip residual bound rises with a mode added");
+        let share = own.abs() / blade.abs();
+        assert!(share > 0.0 && share < 1.0, "{name}: share {share}");
+        shares.push((name, share, d, blade));
+    }
+    // The report of the choice carries the worst pattern's share and estimate d_k / |Gᵀ f|.
+    let a = cms::AutoSpec { target: 5e-4, omega_load: wl, load_s3: Some(6.72), joined_both_ends: false };
+    let spec_auto = ReductionSpec { modes: ModeSelection::Auto(a), ..spec };
+    let b = cms::basis_in_blade(outer, &spec_auto, true, Some(&g[1])).unwrap();
+    let r = b.auto.unwrap();
+    let k = b.kept.len();
+    assert_eq!(r.output, "tip x1");
+    let (_, share, d, blade) = shares.iter().find(|s| s.0 == r.worst).unwrap();
+    assert!((r.share.unwrap() - share).abs() <= 1e-9 * share, "share {:?} against {share}", r.share);
+    assert!((r.estimate - d[k] / blade.abs()).abs() <= 1e-9 * r.estimate, "estimate {} against {}", r.estimate, d[k] / blade.abs());
+    assert!(r.estimate <= 5e-4 && r.estimate_one_fewer.unwrap() > 5e-4);
+}

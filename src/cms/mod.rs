@@ -43,7 +43,8 @@ pub struct AutoSpec {
     pub load_s3: Option<f64>,
     /// Both end nodes are boundary DOF (fixed-fixed, not the outermost): the outputs the tolerance is
     /// about (tip x̄1 on the outermost substructure, root F1 at a boundary) then see only the dynamic
-    /// part of the truncation error (`auto_count`).
+    /// part of the truncation error (`auto_count`; the outermost substructure is told apart by
+    /// `basis_in_blade`'s `outermost`).
     pub joined_both_ends: bool,
 }
 
@@ -64,6 +65,14 @@ pub struct AutoReport {
     pub estimate_one_fewer: Option<f64>,
     /// The load pattern that sets the estimate.
     pub worst: &'static str,
+    /// The output whose estimate that is: "tip x1" (the static tip residual of the outermost
+    /// substructure), "F1" (the inertia of the missing deflection, dynamic only) or "own" (the
+    /// substructure's own static response, for a fixed-free substructure that is not the outermost).
+    pub output: &'static str,
+    /// For the tip estimate of the outermost substructure: the share of the whole clamped blade's
+    /// static tip x̄1 under the worst pattern that the substructure's own elastic deflection makes up
+    /// (`auto_count`), None otherwise.
+    pub share: Option<f64>,
 }
 
 /// What a reduction asks for.
@@ -248,39 +257,171 @@ pub fn truncation_estimates(modes: &InteriorModes, f: &[f64], omega_load: f64) -
     out
 }
 
-/// The auto choice: the fewest candidates k that keep every mode below AUTO_CUTOFF · ω_L and whose
-/// largest estimate over the load patterns is at most the target.
-///
-/// For a substructure joined at both ends (`AutoSpec::joined_both_ends`) only the dynamic part of the
-/// estimate counts. Craig-Bampton's reduced stiffness is block-diagonal, [K̄_bb 0; 0 Λ], with the
-/// interior load reaching the boundary as f_b + Vᵀ f_e whatever the modes, so the static boundary
-/// response is exact for any mode count and the static error of the modes left out stays inside the
-/// substructure; the rest of the model (the tip on the outermost substructure, the root force at a
-/// boundary) feels only the inertia of that missing deflection, the excess of the dynamic response
-/// over the static one: the estimate times (ω_L / ω_next)², i.e. amplification − 1 in place of the
-/// amplification.
-pub fn auto_count(fe: &Substructure, modes: &InteriorModes, auto: &AutoSpec) -> (usize, AutoReport) {
-    let patterns = load_patterns(fe, auto.load_s3);
-    let dynamic_only = |mut e: Vec<f64>| {
-        if auto.joined_both_ends {
-            for (k, v) in e.iter_mut().enumerate().take(modes.candidates.len()) {
-                *v *= (auto.omega_load / modes.freqs[modes.candidates[k]]).powi(2);
+/// The whole clamped blade's static influence vector of the tip x̄1 displacement, per substructure
+/// on its FE DOF: G = K⁻¹ e_tip for the blade assembled from `bodies` (FE substructures, inner to
+/// outer, each with its Eq. 56 mode stiffness `mode_stiffness(b, omega_n, geometric_stiffness)`, the
+/// joined nodes shared, the root node clamped), e_tip the unit x1 load at the last node. Since K is
+/// symmetric, Gᵀ f is the blade's static tip x̄1 under any load f (Maxwell-Betti), one solve for every
+/// load pattern. The frames are those of the blade at rest (every substructure's axes parallel), so
+/// a joined node's DOF are the same numbers in both substructures. The clamp is the fixed base the
+/// modes are computed for (Eq. 56); a hinge about x̄1 is free only in the rotor's own rotation, which
+/// the flapwise patterns of `load_patterns` do not drive.
+pub fn tip_influence(bodies: &[Substructure], omega_n: f64, geometric_stiffness: bool) -> Result<Vec<Vec<f64>>, String> {
+    if bodies.is_empty() {
+        return Err("the blade has no substructure".into());
+    }
+    // Node offset of each substructure in the blade (its inboard node is the previous one's outboard).
+    let mut node0 = Vec::with_capacity(bodies.len());
+    let mut nodes = 0usize;
+    for b in bodies {
+        if b.basis.is_some() || b.n % 6 != 0 || b.n < 12 {
+            return Err("the tip influence needs FE substructures".into());
+        }
+        node0.push(nodes);
+        nodes += b.n / 6 - 1;
+    }
+    let n = 6 * (nodes + 1);
+    let mut k = Mat::<f64>::zeros(n, n);
+    for (b, &n0) in bodies.iter().zip(&node0) {
+        let kb = mode_stiffness(b, omega_n, geometric_stiffness);
+        for i in 0..b.n {
+            for j in 0..b.n {
+                k[(6 * n0 + i, 6 * n0 + j)] += kb[(i, j)];
             }
         }
-        e
+    }
+    // Clamp the root node: solve on DOF 6.. only.
+    let kc = Mat::from_fn(n - 6, n - 6, |i, j| k[(i + 6, j + 6)]);
+    let e = Mat::from_fn(n - 6, 1, |i, _| if i + 6 == n - 6 { 1.0 } else { 0.0 });
+    let g = kc.partial_piv_lu().solve(&e);
+    if g.col(0).iter().any(|v| !v.is_finite()) {
+        return Err("the clamped blade's stiffness is singular".into());
+    }
+    let at = |i: usize| if i < 6 { 0.0 } else { g[(i - 6, 0)] };
+    Ok(bodies.iter().zip(&node0).map(|(b, &n0)| (0..b.n).map(|i| at(6 * n0 + i)).collect()).collect())
+}
+
+/// The static response of an output h (a row on the interior DOF, FE indexing of the substructure)
+/// to a load f with the boundary clamped, and what truncation leaves of it: for every count
+/// k = 0..=candidates, with the candidates up to k kept,
+///   d_k = |Σ_{j not kept} (hₑᵀ φ_j)(φ_jᵀ fₑ) / ω_j²| = |hₑᵀ (Kₑₑ⁻¹ − Σ_{j kept} φ_j φ_jᵀ / ω_j²) fₑ|,
+/// the output's static residual: what the static deflection of the kept modes misses of hₑᵀ Kₑₑ⁻¹ fₑ.
+/// Unlike `truncation_estimates`, whose energy measure is the error of the displacement conjugate to
+/// f (the load point's), this is the error of the output itself, for the tip far less than at the load
+/// point (a point load's local deflection needs many modes, its effect on the tip few). The terms have
+/// either sign, and a count at which they happen to cancel is not to be trusted, so the residual is
+/// replaced by its largest value at that count or any larger one (a non-increasing bound in k; it
+/// ends at 0 with every mode), and multiplied by the dynamic amplification 1 / |1 − (ω_L / ω_next)²|
+/// of the lowest candidate left out. Modes that are not candidates (`skip_torsion`) are never kept,
+/// so they stay in the residual at every count. Returns (d_k for every k, hₑᵀ Kₑₑ⁻¹ fₑ).
+pub fn output_residuals(modes: &InteriorModes, f: &[f64], h: &[f64], omega_load: f64) -> (Vec<f64>, f64) {
+    let ne = modes.interior.len();
+    let term = |j: usize| -> f64 {
+        let (mut a, mut c) = (0.0, 0.0);
+        for (r, &ie) in modes.interior.iter().enumerate() {
+            a += modes.phi[(r, j)] * h[ie];
+            c += modes.phi[(r, j)] * f[ie];
+        }
+        a * c / modes.lambda[j]
     };
-    let est: Vec<(&'static str, Vec<f64>)> = patterns.iter().map(|(name, f)| (*name, dynamic_only(truncation_estimates(modes, f, auto.omega_load)))).collect();
+    let terms: Vec<f64> = (0..ne).map(term).collect();
+    let own: f64 = terms.iter().sum();
+    let cand = &modes.candidates;
+    let never: f64 = (0..ne).filter(|j| !cand.contains(j)).map(|j| terms[j]).sum();
+    let nc = cand.len();
+    // Residual with the first k candidates kept, summed from the top so that a small one is accurate.
+    let mut resid = vec![0.0; nc + 1];
+    let mut acc = never;
+    resid[nc] = acc.abs();
+    for k in (0..nc).rev() {
+        acc += terms[cand[k]];
+        resid[k] = acc.abs();
+    }
+    let mut out = vec![0.0; nc + 1];
+    let mut tail = 0.0f64;
+    for k in (0..=nc).rev() {
+        tail = tail.max(resid[k]);
+        let amp = if k < nc { 1.0 / (1.0 - (omega_load / modes.freqs[cand[k]]).powi(2)).abs() } else { 1.0 };
+        out[k] = tail * amp;
+    }
+    (out, own)
+}
+
+/// The auto choice: the fewest candidates k that keep every mode below AUTO_CUTOFF · ω_L and whose
+/// largest estimate over the load patterns (`load_patterns`) and the outputs is at most the target.
+/// The tolerance is about the outputs, tip x̄1 and root F1, relative to the whole blade's response, so
+/// each estimate is a relative error of an output, not of the substructure's own response:
+///
+/// - **Root F1, every substructure.** The root force of a static load is its resultant, whatever the
+///   modes: Craig-Bampton's reduced stiffness is block-diagonal, [K̄_bb 0; 0 Λ], and the interior load
+///   reaches the boundary as f_b + Vᵀ fₑ for any mode count, so the static boundary response is exact.
+///   The root force feels only the inertia of the missing interior deflection, the excess of the
+///   dynamic response over the static one: `truncation_estimates` times (ω_L / ω_next)², i.e.
+///   amplification − 1 in place of the amplification.
+/// - **Tip x̄1, the outermost substructure.** The tip is an interior node of the outermost
+///   substructure, and the static boundary response being exact, the tip's static error is the part
+///   of the substructure's own elastic deflection that the kept modes miss, d_k(f) =
+///   |hₑᵀ Rₖ fₑ| (`output_residuals`, hₑ the tip's x1 row). The output is the tip x̄1 of the whole
+///   blade, Gᵀ f (`tip_influence`): the inner substructures' deflection and rotation carried out to the
+///   tip plus the substructure's own deflection hₑᵀ Kₑₑ⁻¹ fₑ. The relative tip error is
+///     d_k(f) / |Gᵀ f| = [d_k(f) / |hₑᵀ Kₑₑ⁻¹ fₑ|] · s(f),  s(f) = |hₑᵀ Kₑₑ⁻¹ fₑ| / |Gᵀ f|,
+///   the substructure's own relative truncation error of the tip weighed by its share s(f) of the
+///   blade's static tip response to that pattern (0.28 for the Section 5 point load at 29.12 m, whose
+///   tip x̄1 comes mostly from the inner substructure). Without the blade's influence (`influence`
+///   None) the substructure is taken as the whole blade, s = 1, which is exact for one substructure.
+///   Each pattern is taken as if it were the whole load, relative to its own blade response.
+/// - **Every other substructure.** Joined at both ends (fixed-fixed, not the outermost), its static
+///   error stays inside it, where neither output sees it, so only the root-force rule applies (the
+///   inertia of the missing deflection reaches the tip through the joints too, with the same relative
+///   size). Joined at its inboard node only (fixed-free, not the outermost), its outboard node is
+///   interior, the static error reaches the outer substructures, and the full static estimate
+///   `truncation_estimates` is kept, relative to its own response (share taken as 1).
+pub fn auto_count(fe: &Substructure, modes: &InteriorModes, auto: &AutoSpec, outermost: bool, influence: Option<&[f64]>) -> (usize, AutoReport) {
+    let patterns = load_patterns(fe, auto.load_s3);
     let nc = modes.candidates.len();
-    let worst = |k: usize| est.iter().map(|(n, e)| (*n, e[k])).fold(("none", 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    // (pattern, output, share, estimate for every k)
+    let mut est: Vec<(&'static str, &'static str, Option<f64>, Vec<f64>)> = Vec::new();
+    for (name, f) in &patterns {
+        let static_est = truncation_estimates(modes, f, auto.omega_load);
+        if outermost || auto.joined_both_ends {
+            let mut dynamic = static_est.clone();
+            for (k, v) in dynamic.iter_mut().enumerate().take(nc) {
+                *v *= (auto.omega_load / modes.freqs[modes.candidates[k]]).powi(2);
+            }
+            est.push((*name, "F1", None, dynamic));
+        } else {
+            est.push((*name, "own", None, static_est));
+        }
+        if outermost {
+            let nodes = fe.n / 6;
+            let mut h = vec![0.0; fe.n];
+            h[6 * (nodes - 1)] = 1.0;
+            let (d, own) = output_residuals(modes, f, &h, auto.omega_load);
+            let blade = influence.map(|g| g.iter().zip(f).map(|(a, b)| a * b).sum::<f64>()).unwrap_or(own);
+            // A pattern the blade's tip does not see at all is measured against its own response.
+            let denom = if blade.abs() > 0.0 { blade.abs() } else { own.abs() };
+            if denom > 0.0 {
+                est.push((*name, "tip x1", Some(own.abs() / denom), d.iter().map(|v| v / denom).collect()));
+            }
+        }
+    }
+    let worst = |k: usize| est.iter().map(|(n, o, s, e)| (*n, *o, *s, e[k])).fold(("none", "none", None, 0.0), |a, b| if b.3 > a.3 { b } else { a });
     let below_cutoff = modes.candidates.iter().filter(|&&j| modes.freqs[j] < AUTO_CUTOFF * auto.omega_load).count();
-    let k = (below_cutoff..=nc).find(|&k| worst(k).1 <= auto.target).unwrap_or(nc);
-    let (name, e) = worst(k);
-    let report = AutoReport { omega_load: auto.omega_load, below_cutoff, estimate: e, estimate_one_fewer: (k > below_cutoff).then(|| worst(k - 1).1), worst: name };
+    let k = (below_cutoff..=nc).find(|&k| worst(k).3 <= auto.target).unwrap_or(nc);
+    let (name, output, share, e) = worst(k);
+    let report = AutoReport { omega_load: auto.omega_load, below_cutoff, estimate: e, estimate_one_fewer: (k > below_cutoff).then(|| worst(k - 1).3), worst: name, output, share };
     (k, report)
 }
 
-/// Builds the basis of an FE substructure.
+/// Builds the basis of an FE substructure (for `ModeSelection::Auto` on the outermost substructure
+/// as if it were the whole blade; `basis_in_blade` gives it the blade's tip influence).
 pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result<Basis, String> {
+    basis_in_blade(fe, spec, outermost, None)
+}
+
+/// Builds the basis of an FE substructure; `influence` is the blade's tip influence on its DOF
+/// (`tip_influence`), used by `ModeSelection::Auto` on the outermost substructure (`auto_count`).
+pub fn basis_in_blade(fe: &Substructure, spec: &ReductionSpec, outermost: bool, influence: Option<&[f64]>) -> Result<Basis, String> {
     let n = fe.n;
     let nodes = n / 6;
     let modes = interior_modes(fe, spec, outermost)?;
@@ -300,7 +441,7 @@ pub fn basis(fe: &Substructure, spec: &ReductionSpec, outermost: bool) -> Result
         }
         ModeSelection::Cutoff(w0) => candidates.iter().copied().filter(|&j| freqs[j] <= w0).collect(),
         ModeSelection::Auto(a) => {
-            let (k, report) = auto_count(fe, &modes, &a);
+            let (k, report) = auto_count(fe, &modes, &a, outermost, influence);
             auto = Some(report);
             candidates[..k].to_vec()
         }

@@ -81,6 +81,15 @@ impl Scene {
         };
         let (kb, s3) = locate(cfg.load_radius);
         let n_reduced = reductions.iter().filter(|r| **r != Reduction::Full).count().max(1);
+        // modes = "auto" weighs the outermost substructure's tip error by its share of the whole
+        // blade's static tip x̄1 (`cms::auto_count`): the clamped blade's tip influence, from the FE
+        // substructures before any is reduced.
+        let any_auto = (0..nb).any(|k| reductions[k] != Reduction::Full && matches!(selections[k], crate::cms::ModeSelection::Auto(_)));
+        let influence = if any_auto {
+            Some(crate::cms::tip_influence(&bodies, omega_modes, cfg.geometric_stiffness).map_err(|e| SolverError::param("modes", format!("auto: {e}")))?)
+        } else {
+            None
+        };
         for k in 0..nb {
             let interface = match reductions[k] {
                 Reduction::Full => continue,
@@ -94,7 +103,7 @@ impl Scene {
                 a.target = cfg.tolerance / n_reduced as f64;
             }
             let spec = crate::cms::ReductionSpec { interface, modes, omega_n: omega_modes, geometric_stiffness: cfg.geometric_stiffness, skip_torsion: cfg.skip_torsion_modes };
-            let basis = crate::cms::basis(&bodies[k], &spec, k + 1 == nb).map_err(|e| SolverError::param("modes", format!("substructure {}: {e}", k + 1)))?;
+            let basis = crate::cms::basis_in_blade(&bodies[k], &spec, k + 1 == nb, influence.as_ref().map(|g| g[k].as_slice())).map_err(|e| SolverError::param("modes", format!("substructure {}: {e}", k + 1)))?;
             messages.push(format!(
                 "substructure {}: {:?}, {} boundary DOF + {} of {} fixed-interface modes at {omega_modes} rad/s: {:?} rad/s",
                 k + 1,
@@ -106,13 +115,19 @@ impl Scene {
             ));
             if let Some(r) = &basis.auto {
                 messages.push(format!(
-                    "substructure {}: modes = auto, tolerance {:e}: {} modes, truncation estimate {:.2e} <= {:.2e} = tolerance / {n_reduced} reduced substructure(s) (largest for the {} pattern{}); load band {:.3} rad/s, {} mode(s) below the cutoff {} x {:.3} rad/s",
+                    "substructure {}: modes = auto, tolerance {:e}: {} modes, truncation estimate {:.2e} <= {:.2e} = tolerance / {n_reduced} reduced substructure(s) (largest for the {} pattern, {} error{}{}); load band {:.3} rad/s, {} mode(s) below the cutoff {} x {:.3} rad/s",
                     k + 1,
                     cfg.tolerance,
                     basis.kept.len(),
                     r.estimate,
                     cfg.tolerance / n_reduced as f64,
                     r.worst,
+                    match r.output {
+                        "tip x1" => "tip x1",
+                        "F1" => "root F1 (inertia of the missing deflection)",
+                        _ => "own static",
+                    },
+                    r.share.map_or(String::new(), |s| format!(", its own deflection {:.1} % of the blade's static tip x1", 100.0 * s)),
                     r.estimate_one_fewer.map_or(String::new(), |e| format!("; {e:.2e} with one mode fewer")),
                     r.omega_load,
                     r.below_cutoff,

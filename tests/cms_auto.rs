@@ -195,7 +195,7 @@ fn tip_share_agrees_with_a_static_solve_of_the_whole_clamped_blade() {
         shares.push((name, share, d, blade));
     }
     // The report of the choice carries the worst pattern's share and estimate d_k / |Gᵀ f|.
-    let a = cms::AutoSpec { target: 5e-4, omega_load: wl, load_s3: Some(6.72), joined_both_ends: false };
+    let a = cms::AutoSpec { target: 5e-4, omega_load: wl, load_s3: Some(6.72), joined_both_ends: false, tip_lever: None };
     let spec_auto = ReductionSpec { modes: ModeSelection::Auto(a), ..spec };
     let b = cms::basis_in_blade(outer, &spec_auto, true, Some(&g[1])).unwrap();
     let r = b.auto.unwrap();

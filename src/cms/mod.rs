@@ -46,6 +46,12 @@ pub struct AutoSpec {
     /// part of the truncation error (`auto_count`; the outermost substructure is told apart by
     /// `basis_in_blade`'s `outermost`).
     pub joined_both_ends: bool,
+    /// For a substructure joined at its inboard node only but not the outermost (fixed-free with
+    /// substructures outboard of it): the distance from its outboard node B to the blade tip, m. Its
+    /// node B is then interior, loaded by the outboard substructures through the joint
+    /// (`interface_patterns`), and a static error in B's motion moves everything outboard of it:
+    /// the tip x̄1 by Δu1(B) + tip_lever · Δφ2(B) (`auto_count`). None otherwise.
+    pub tip_lever: Option<f64>,
 }
 
 /// Every fixed-interface mode below `AUTO_CUTOFF` · ω_L is kept whatever the estimate says: a mode
@@ -66,10 +72,10 @@ pub struct AutoReport {
     /// The load pattern that sets the estimate.
     pub worst: &'static str,
     /// The output whose estimate that is: "tip x1" (the static tip residual of the outermost
-    /// substructure), "F1" (the inertia of the missing deflection, dynamic only) or "own" (the
-    /// substructure's own static response, for a fixed-free substructure that is not the outermost).
+    /// substructure, or the tip x̄1 that a fixed-free inner substructure's outboard node carries out)
+    /// or "F1" (the inertia of the missing deflection, dynamic only).
     pub output: &'static str,
-    /// For the tip estimate of the outermost substructure: the share of the whole clamped blade's
+    /// For a tip estimate: the share of the whole clamped blade's
     /// static tip x̄1 under the worst pattern that the substructure's own elastic deflection makes up
     /// (`auto_count`), None otherwise.
     pub share: Option<f64>,
@@ -225,6 +231,21 @@ pub fn load_patterns(fe: &Substructure, load_s3: Option<f64>) -> Vec<(&'static s
     out
 }
 
+/// The interface load patterns of a substructure joined at its inboard node only that has
+/// substructures outboard of it (fixed-free, not the outermost): the joint at its outboard node B,
+/// an interior node of the fixed-free basis, carries the outboard substructures' loads into it. The
+/// blade being a cantilever chain, that joint load is their resultant (statics alone), whatever the
+/// deflection, so for a static estimate it is a load on the substructure like any other. The flapwise
+/// ones, as in `load_patterns`: a unit force along x1 and a unit moment about x2 at node B (the
+/// outboard point load and the outboard inertia of a frame translation along x1 or rotation about
+/// x2 reach B as such a force and, through their lever arm, such a moment).
+pub fn interface_patterns(fe: &Substructure) -> Vec<(&'static str, Vec<f64>)> {
+    let n = fe.n;
+    let b = n - 6;
+    let unit = |i: usize| -> Vec<f64> { (0..n).map(|j| if j == i { 1.0 } else { 0.0 }).collect() };
+    vec![("interface force x1", unit(b)), ("interface moment x2", unit(b + 4))]
+}
+
 /// The truncation estimate of a load pattern f for every count k = 0..=candidates: the relative
 /// static-correction residual of the modes left out, in the load's own work-conjugate measure,
 ///   r_k(f) = fₑᵀ (Kₑₑ⁻¹ − Σ_{j kept} φ_j φ_jᵀ / ω_j²) fₑ / fₑᵀ Kₑₑ⁻¹ fₑ = Σ_{j not kept} c_j² / ω_j² / Σ_j c_j² / ω_j²,
@@ -348,54 +369,62 @@ pub fn output_residuals(modes: &InteriorModes, f: &[f64], h: &[f64], omega_load:
 }
 
 /// The auto choice: the fewest candidates k that keep every mode below AUTO_CUTOFF · ω_L and whose
-/// largest estimate over the load patterns (`load_patterns`) and the outputs is at most the target.
-/// The tolerance is about the outputs, tip x̄1 and root F1, relative to the whole blade's response, so
-/// each estimate is a relative error of an output, not of the substructure's own response:
+/// largest estimate over the load patterns (`load_patterns`, and `interface_patterns` for a
+/// fixed-free substructure with substructures outboard of it) and the outputs is at most the
+/// target. The tolerance is about the outputs, tip x̄1 and root F1, relative to the whole blade's
+/// response, so each estimate is a relative error of an output, not of the substructure's own
+/// response:
 ///
 /// - **Root F1, every substructure.** The root force of a static load is its resultant, whatever the
-///   modes: Craig-Bampton's reduced stiffness is block-diagonal, [K̄_bb 0; 0 Λ], and the interior load
-///   reaches the boundary as f_b + Vᵀ fₑ for any mode count, so the static boundary response is exact.
+///   modes: the reduced stiffness is block-diagonal, [K̄_bb 0; 0 Λ], and the interior load reaches
+///   the boundary as f_b + Vᵀ fₑ for any mode count, so the static boundary response is exact.
 ///   The root force feels only the inertia of the missing interior deflection, the excess of the
 ///   dynamic response over the static one: `truncation_estimates` times (ω_L / ω_next)², i.e.
 ///   amplification − 1 in place of the amplification.
-/// - **Tip x̄1, the outermost substructure.** The tip is an interior node of the outermost
-///   substructure, and the static boundary response being exact, the tip's static error is the part
-///   of the substructure's own elastic deflection that the kept modes miss, d_k(f) =
-///   |hₑᵀ Rₖ fₑ| (`output_residuals`, hₑ the tip's x1 row). The output is the tip x̄1 of the whole
-///   blade, Gᵀ f (`tip_influence`): the inner substructures' deflection and rotation carried out to the
-///   tip plus the substructure's own deflection hₑᵀ Kₑₑ⁻¹ fₑ. The relative tip error is
+/// - **Tip x̄1, a substructure whose static error reaches the tip.** The static boundary response
+///   being exact, what truncation misses of an output h is d_k(f) = |hₑᵀ Rₖ fₑ|
+///   (`output_residuals`). For the outermost substructure the tip is one of its interior nodes and hₑ
+///   is the tip's x1 row. For a fixed-free substructure with substructures outboard of it
+///   (`AutoSpec::tip_lever` = L, the distance from its outboard node B to the tip) node B is interior
+///   and the outboard blade follows B's motion, so hₑ = e_u1(B) + L e_φ2(B), the tip x̄1 that B's
+///   displacement and rotation carry out; its loads include the joint's (`interface_patterns`). The
+///   output is the tip x̄1 of the whole blade, Gᵀ f (`tip_influence`): the relative tip error is
 ///     d_k(f) / |Gᵀ f| = [d_k(f) / |hₑᵀ Kₑₑ⁻¹ fₑ|] · s(f),  s(f) = |hₑᵀ Kₑₑ⁻¹ fₑ| / |Gᵀ f|,
 ///   the substructure's own relative truncation error of the tip weighed by its share s(f) of the
-///   blade's static tip response to that pattern (0.28 for the Section 5 point load at 29.12 m, whose
-///   tip x̄1 comes mostly from the inner substructure). Without the blade's influence (`influence`
-///   None) the substructure is taken as the whole blade, s = 1, which is exact for one substructure.
-///   Each pattern is taken as if it were the whole load, relative to its own blade response.
-/// - **Every other substructure.** Joined at both ends (fixed-fixed, not the outermost), its static
-///   error stays inside it, where neither output sees it, so only the root-force rule applies (the
-///   inertia of the missing deflection reaches the tip through the joints too, with the same relative
-///   size). Joined at its inboard node only (fixed-free, not the outermost), its outboard node is
-///   interior, the static error reaches the outer substructures, and the full static estimate
-///   `truncation_estimates` is kept, relative to its own response (share taken as 1).
+///   blade's static tip response to that pattern (0.28 for the Section 5 point load at 29.12 m on
+///   the outermost substructure, whose tip x̄1 comes mostly from the inner substructure; 1 for the
+///   interface patterns, which deflect nothing outboard). Without the blade's influence (`influence`
+///   None) s = 1, which is exact for one substructure. Each pattern is taken as if it were the whole
+///   load, relative to its own blade response.
+/// - **Joined at both ends** (fixed-fixed, not the outermost): its static error stays inside it,
+///   where neither output sees it, so only the root-force rule applies (the inertia of the missing
+///   deflection reaches the tip through the joints too, with the same relative size).
 pub fn auto_count(fe: &Substructure, modes: &InteriorModes, auto: &AutoSpec, outermost: bool, influence: Option<&[f64]>) -> (usize, AutoReport) {
-    let patterns = load_patterns(fe, auto.load_s3);
+    let mut patterns = load_patterns(fe, auto.load_s3);
+    let nodes = fe.n / 6;
+    // The output row whose static error reaches the tip, if any.
+    let mut h = vec![0.0; fe.n];
+    let tip_row = if outermost {
+        h[6 * (nodes - 1)] = 1.0;
+        true
+    } else if let Some(lever) = auto.tip_lever.filter(|_| !auto.joined_both_ends) {
+        patterns.extend(interface_patterns(fe));
+        h[6 * (nodes - 1)] = 1.0;
+        h[6 * (nodes - 1) + 4] = lever;
+        true
+    } else {
+        false
+    };
     let nc = modes.candidates.len();
     // (pattern, output, share, estimate for every k)
     let mut est: Vec<(&'static str, &'static str, Option<f64>, Vec<f64>)> = Vec::new();
     for (name, f) in &patterns {
-        let static_est = truncation_estimates(modes, f, auto.omega_load);
-        if outermost || auto.joined_both_ends {
-            let mut dynamic = static_est.clone();
-            for (k, v) in dynamic.iter_mut().enumerate().take(nc) {
-                *v *= (auto.omega_load / modes.freqs[modes.candidates[k]]).powi(2);
-            }
-            est.push((*name, "F1", None, dynamic));
-        } else {
-            est.push((*name, "own", None, static_est));
+        let mut dynamic = truncation_estimates(modes, f, auto.omega_load);
+        for (k, v) in dynamic.iter_mut().enumerate().take(nc) {
+            *v *= (auto.omega_load / modes.freqs[modes.candidates[k]]).powi(2);
         }
-        if outermost {
-            let nodes = fe.n / 6;
-            let mut h = vec![0.0; fe.n];
-            h[6 * (nodes - 1)] = 1.0;
+        est.push((*name, "F1", None, dynamic));
+        if tip_row {
             let (d, own) = output_residuals(modes, f, &h, auto.omega_load);
             let blade = influence.map(|g| g.iter().zip(f).map(|(a, b)| a * b).sum::<f64>()).unwrap_or(own);
             // A pattern the blade's tip does not see at all is measured against its own response.

@@ -374,7 +374,7 @@ impl SceneConfig {
             return Ok(vec![M::All; nb]);
         }
         if text.eq_ignore_ascii_case("auto") {
-            let a = crate::cms::AutoSpec { target: self.tolerance, omega_load: self.load_band(), load_s3: None, joined_both_ends: false };
+            let a = crate::cms::AutoSpec { target: self.tolerance, omega_load: self.load_band(), load_s3: None, joined_both_ends: false, tip_lever: None };
             return Ok(vec![M::Auto(a); nb]);
         }
         let counts: Vec<usize> = text

@@ -100,6 +100,8 @@ impl Scene {
             if let crate::cms::ModeSelection::Auto(a) = &mut modes {
                 a.load_s3 = (k == kb).then_some(s3);
                 a.joined_both_ends = interface == crate::cms::Interface::FixedFixed && k + 1 < nb;
+                // Fixed-free with substructures outboard: its outboard node carries them to the tip.
+                a.tip_lever = (interface == crate::cms::Interface::FixedFree && k + 1 < nb).then(|| (nb - k - 1) as f64 * ls);
                 a.target = cfg.tolerance / n_reduced as f64;
             }
             let spec = crate::cms::ReductionSpec { interface, modes, omega_n: omega_modes, geometric_stiffness: cfg.geometric_stiffness, skip_torsion: cfg.skip_torsion_modes };
@@ -114,18 +116,19 @@ impl Scene {
                 basis.kept.iter().map(|w| (w * 1000.0).round() / 1000.0).collect::<Vec<_>>()
             ));
             if let Some(r) = &basis.auto {
+                let target = cfg.tolerance / n_reduced as f64;
                 messages.push(format!(
-                    "substructure {}: modes = auto, tolerance {:e}: {} modes, truncation estimate {:.2e} <= {:.2e} = tolerance / {n_reduced} reduced substructure(s) (largest for the {} pattern, {} error{}{}); load band {:.3} rad/s, {} mode(s) below the cutoff {} x {:.3} rad/s",
+                    "substructure {}: modes = auto, tolerance {:e}: {} modes, truncation estimate {:.2e} {} {:.2e} = tolerance / {n_reduced} reduced substructure(s) (largest for the {} pattern, {} error{}{}); load band {:.3} rad/s, {} mode(s) below the cutoff {} x {:.3} rad/s",
                     k + 1,
                     cfg.tolerance,
                     basis.kept.len(),
                     r.estimate,
-                    cfg.tolerance / n_reduced as f64,
+                    if r.estimate <= target { "<=" } else { ">" },
+                    target,
                     r.worst,
                     match r.output {
                         "tip x1" => "tip x1",
-                        "F1" => "root F1 (inertia of the missing deflection)",
-                        _ => "own static",
+                        _ => "root F1 (inertia of the missing deflection)",
                     },
                     r.share.map_or(String::new(), |s| format!(", its own deflection {:.1} % of the blade's static tip x1", 100.0 * s)),
                     r.estimate_one_fewer.map_or(String::new(), |e| format!("; {e:.2e} with one mode fewer")),
@@ -134,6 +137,27 @@ impl Scene {
                     crate::cms::AUTO_CUTOFF,
                     r.omega_load
                 ));
+                if r.estimate > target {
+                    // Only possible when candidates are left out (skip_torsion_modes): with every
+                    // interior mode the basis is complete and the estimate 0.
+                    messages.push(format!(
+                        "warning: substructure {}: modes = auto cannot meet tolerance {:e}: with all {} candidate modes the truncation estimate is {:.2e} > {target:.2e} ({} pattern, {} error; skip_torsion_modes leaves {} torsional mode(s) out); the model runs with those {} modes",
+                        k + 1,
+                        cfg.tolerance,
+                        basis.kept.len(),
+                        r.estimate,
+                        r.worst,
+                        if r.output == "tip x1" { "tip x1" } else { "root F1" },
+                        basis.interior - basis.kept.len(),
+                        basis.kept.len()
+                    ));
+                } else if basis.kept.len() == basis.interior {
+                    messages.push(format!(
+                        "substructure {}: modes = auto keeps all {} interior modes: the substructure is its FE model in other (dense) coordinates, and reduction 'full' for it (reduction_per_substructure) gives the same model at less cost",
+                        k + 1,
+                        basis.interior
+                    ));
+                }
             }
             bodies[k] = crate::cms::reduce(&bodies[k], basis);
         }

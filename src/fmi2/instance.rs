@@ -142,7 +142,15 @@ impl Instance {
 
     fn log_messages(&self, scene: &mut Scene) {
         for m in scene.take_messages() {
-            self.log.info(&m);
+            self.log_message(&m);
+        }
+    }
+
+    /// A scene message: "warning: ..." as a warning (logStatusWarning), anything else as solver information.
+    fn log_message(&self, m: &str) {
+        match m.strip_prefix("warning: ") {
+            Some(w) => self.log.log(super::types::Status::Warning, super::logging::Category::Warning, w),
+            None => self.log.info(m),
         }
     }
 
@@ -186,7 +194,7 @@ impl Instance {
         let result = scene.advance(h, &inputs);
         let messages = scene.take_messages();
         for m in messages {
-            self.log.info(&m);
+            self.log_message(&m);
         }
         match result {
             Ok(()) => {

@@ -32,22 +32,49 @@ fn rms_error(x: &[f64], r: &[f64]) -> f64 {
     (se / sr).sqrt()
 }
 
-#[test]
-fn auto_models_meet_their_tolerance_against_the_full_model() {
+/// The auto models for tolerance 1e-1 to 1e-4 with `reduction` against the full FE model: RMS errors
+/// of tip x̄1 and root F1 within the tolerance, fewer DOF than the full model, counts that never fall
+/// as the tolerance does. Returns the counts.
+fn auto_models_meet(reduction: Reduction) -> Vec<Vec<usize>> {
     let full = run(&SceneConfig::full_fe());
     let mut prev: Option<Vec<usize>> = None;
+    let mut out = vec![];
     for tol in [1e-1, 1e-2, 1e-3, 1e-4] {
-        let cfg = SceneConfig { reduction: Reduction::FixedFixed, modes: "auto".into(), tolerance: tol, ..SceneConfig::default() };
+        let cfg = SceneConfig { reduction, modes: "auto".into(), tolerance: tol, ..SceneConfig::default() };
         let (tip, f1, n_dof, kept) = run(&cfg);
         let (et, ef) = (rms_error(&tip, &full.0), rms_error(&f1, &full.1));
-        eprintln!("tolerance {tol:e}: modes {kept:?}, {n_dof} DOF, errors tip x1 {et:.2e}, F1 {ef:.2e}");
-        assert!(et <= tol && ef <= tol, "tolerance {tol:e}: errors tip {et:.3e}, F1 {ef:.3e} with modes {kept:?}");
-        // Fewer modes than the complete basis (132 DOF), and no fewer as the tolerance falls.
+        eprintln!("{reduction:?}, tolerance {tol:e}: modes {kept:?}, {n_dof} DOF, errors tip x1 {et:.2e}, F1 {ef:.2e}");
+        assert!(et <= tol && ef <= tol, "{reduction:?}, tolerance {tol:e}: errors tip {et:.3e}, F1 {ef:.3e} with modes {kept:?}");
+        // Fewer DOF than the full model (132), and no fewer modes as the tolerance falls.
         assert!(n_dof < full.2, "tolerance {tol:e}: {n_dof} DOF, the full model has {}", full.2);
         if let Some(p) = &prev {
             assert!(kept.iter().zip(p).all(|(k, q)| k >= q), "tolerance {tol:e}: modes {kept:?} after {p:?}");
         }
-        prev = Some(kept);
+        prev = Some(kept.clone());
+        out.push(kept);
+    }
+    out
+}
+
+#[test]
+fn auto_models_meet_their_tolerance_against_the_full_model() {
+    auto_models_meet(Reduction::FixedFixed);
+}
+
+#[test]
+fn fixed_free_auto_models_meet_their_tolerance_against_the_full_model() {
+    // Issue 5: the inner fixed-free substructure is loaded at its free outboard node by the outer
+    // one. Without the interface patterns auto kept 10 + 9 modes at 1e-3, 8.8e-2 in tip x̄1.
+    let counts = auto_models_meet(Reduction::FixedFree);
+    // The outermost substructure has the same basis either way (joined at its inboard node only), so
+    // "ff,fr" chooses what the fixed-fixed pair does, and the inner fixed-free one is what changed.
+    for (tol, ff) in [1e-1, 1e-2, 1e-3, 1e-4].into_iter().zip(counts) {
+        let kept = |cfg: SceneConfig| -> Vec<usize> { Scene::new(&cfg).unwrap().system().model.bodies.iter().map(|b| b.basis.as_ref().unwrap().kept.len()).collect() };
+        let base = SceneConfig { modes: "auto".into(), tolerance: tol, ..SceneConfig::default() };
+        let fixed_fixed = kept(SceneConfig { reduction: Reduction::FixedFixed, ..base.clone() });
+        let mixed = kept(SceneConfig { reduction_per_substructure: "ff,fr".into(), ..base.clone() });
+        assert_eq!(mixed, fixed_fixed, "tolerance {tol:e}: ff,fr against the fixed-fixed pair");
+        assert_eq!(ff[1], fixed_fixed[1], "tolerance {tol:e}: the outermost substructure's count");
     }
 }
 
@@ -205,4 +232,107 @@ fn tip_share_agrees_with_a_static_solve_of_the_whole_clamped_blade() {
     assert!((r.share.unwrap() - share).abs() <= 1e-9 * share, "share {:?} against {share}", r.share);
     assert!((r.estimate - d[k] / blade.abs()).abs() <= 1e-9 * r.estimate, "estimate {} against {}", r.estimate, d[k] / blade.abs());
     assert!(r.estimate <= 5e-4 && r.estimate_one_fewer.unwrap() > 5e-4);
+}
+
+#[test]
+fn inner_fixed_free_tip_estimate_agrees_with_static_solves() {
+    // The inner substructure of a fixed-free pair (cms::auto_count with tip_lever = L = 22.4 m): its
+    // tip x̄1 output is hₑ = e_u1(B) + L e_φ2(B), what node B's motion carries out to the tip, and its
+    // loads include a unit force x1 and moment x2 at B (cms::interface_patterns).
+    let t = BladeTable::paper();
+    let q = Substructure::q3_at_root(&t, 22.4, 10, 2.24, 0.0, 0.0);
+    let bodies = [Substructure::fe(&t, 0.0, 10, 2.24, q, 0.0, 0.0), Substructure::fe(&t, 22.4, 10, 2.24, 0.0, 0.0, 0.0)];
+    let inner = &bodies[0];
+    let n = inner.n;
+    let mut h = vec![0.0; n];
+    h[n - 6] = 1.0;
+    h[n - 2] = 22.4;
+    let mut patterns = cms::load_patterns(inner, None);
+    patterns.extend(cms::interface_patterns(inner));
+    assert_eq!(patterns.len(), 4);
+    let solve_own = |k: &Mat<f64>, f: &[f64]| -> f64 {
+        // Clamped at node A: interior = DOF 6.. (fixed-free).
+        let lu = Mat::from_fn(n - 6, n - 6, |i, j| k[(i + 6, j + 6)]).partial_piv_lu();
+        let x = lu.solve(&Mat::from_fn(n - 6, 1, |i, _| f[i + 6]));
+        (0..n - 6).map(|i| h[i + 6] * x[(i, 0)]).sum()
+    };
+    // The transfer: at rest without geometric stiffness the outer substructure carries no stress
+    // under a load on the inner one and moves rigidly with node B, so the whole clamped blade's tip
+    // x̄1 (cms::tip_influence, both substructures assembled) is exactly hₑᵀ Kₑₑ⁻¹ fₑ of the inner one.
+    let g0 = cms::tip_influence(&bodies, 0.0, false).unwrap();
+    let ke = cms::mode_stiffness(inner, 0.0, false);
+    for (name, f) in &patterns {
+        let (blade, own) = (g0[0].iter().zip(f).map(|(a, b)| a * b).sum::<f64>(), solve_own(&ke, f));
+        assert!((blade - own).abs() <= 1e-9 * own.abs(), "{name}: blade tip {blade} against B carried out {own}");
+    }
+    // At 1.6 rad/s with Kg: the modal tip response and residuals against the LU solve of Kₑₑ.
+    let spec = ReductionSpec { interface: Interface::FixedFree, modes: ModeSelection::All, omega_n: 1.6, geometric_stiffness: true, skip_torsion: false };
+    let modes = cms::interior_modes(inner, &spec, false).unwrap();
+    assert_eq!(modes.interior, (6..n).collect::<Vec<_>>());
+    let k = cms::mode_stiffness(inner, 1.6, true);
+    let g = cms::tip_influence(&bodies, 1.6, true).unwrap();
+    let wl = 1.6;
+    let ne = n - 6;
+    let mut rel = vec![];
+    for (name, f) in &patterns {
+        let own = solve_own(&k, f);
+        let (d, own_modal) = cms::output_residuals(&modes, f, &h, wl);
+        assert!((own_modal - own).abs() <= 1e-9 * own.abs(), "{name}: modal {own_modal} against the LU {own}");
+        let mut resid = vec![0.0; ne + 1];
+        let mut head = 0.0;
+        for kk in 0..=ne {
+            resid[kk] = (own - head).abs();
+            if kk < ne {
+                let a: f64 = (0..ne).map(|r| modes.phi[(r, kk)] * h[r + 6]).sum();
+                let c: f64 = (0..ne).map(|r| modes.phi[(r, kk)] * f[r + 6]).sum();
+                head += a * c / modes.lambda[kk];
+            }
+        }
+        for kk in [0, 1, 10, 30, 49, 50, 52, 59] {
+            let amp = 1.0 / (1.0 - (wl / modes.freqs[kk]).powi(2)).abs();
+            let want = resid[kk..].iter().cloned().fold(0.0, f64::max) * amp;
+            assert!((d[kk] - want).abs() <= 1e-9 * own.abs(), "{name}, k = {kk}: {} against {want}", d[kk]);
+        }
+        let blade: f64 = g[0].iter().zip(f).map(|(a, b)| a * b).sum();
+        rel.push((*name, d.iter().map(|v| v / blade.abs()).collect::<Vec<_>>()));
+    }
+    // The choice: the fewest modes whose largest relative tip (or root-F1) estimate meets the target.
+    let target = 5e-4;
+    let a = cms::AutoSpec { target, omega_load: wl, load_s3: None, joined_both_ends: false, tip_lever: Some(22.4) };
+    let b = cms::basis_in_blade(inner, &ReductionSpec { modes: ModeSelection::Auto(a), ..spec }, false, Some(&g[0])).unwrap();
+    let r = b.auto.unwrap();
+    let kk = b.kept.len();
+    assert_eq!(r.output, "tip x1");
+    let worst = rel.iter().map(|(_, e)| e[kk]).fold(0.0, f64::max);
+    assert!((r.estimate - worst).abs() <= 1e-9 * worst, "estimate {} against {worst}", r.estimate);
+    assert!(rel.iter().all(|(_, e)| e[kk] <= target), "k = {kk}");
+    assert!(rel.iter().any(|(_, e)| e[kk - 1] > target), "k = {kk}: one mode fewer would do");
+    // Without the interface patterns (the earlier choice, 10 modes here) the moment at B is missed:
+    // its relative tip error with those modes is far above the target.
+    let moment = &rel.iter().find(|(n, _)| *n == "interface moment x2").unwrap().1;
+    assert!(moment[10] > 100.0 * target, "moment at B with 10 modes: {:e}", moment[10]);
+}
+
+#[test]
+fn auto_reports_a_target_it_cannot_meet() {
+    // When candidates are left out (skip_torsion_modes), every candidate may not reach the target:
+    // the choice is then all candidates, with the estimate above the target (the scene logs a
+    // warning). Here the mode that carries the interface moment's tip response (the largest drop,
+    // measured in inner_fixed_free_tip_estimate_agrees_with_static_solves) is taken out by hand.
+    let t = BladeTable::paper();
+    let q = Substructure::q3_at_root(&t, 22.4, 10, 2.24, 0.0, 0.0);
+    let inner = Substructure::fe(&t, 0.0, 10, 2.24, q, 0.0, 0.0);
+    let spec = ReductionSpec { interface: Interface::FixedFree, modes: ModeSelection::All, omega_n: 1.6, geometric_stiffness: true, skip_torsion: false };
+    let mut modes = cms::interior_modes(&inner, &spec, false).unwrap();
+    let mut h = vec![0.0; inner.n];
+    h[inner.n - 6] = 1.0;
+    h[inner.n - 2] = 22.4;
+    let f = &cms::interface_patterns(&inner)[1].1;
+    let (d, _) = cms::output_residuals(&modes, f, &h, 1.6);
+    let drop = (0..modes.candidates.len()).max_by(|&a, &b| (d[a] - d[a + 1]).total_cmp(&(d[b] - d[b + 1]))).unwrap();
+    modes.candidates.retain(|&j| j != drop);
+    let a = cms::AutoSpec { target: 1e-4, omega_load: 1.6, load_s3: None, joined_both_ends: false, tip_lever: Some(22.4) };
+    let (k, r) = cms::auto_count(&inner, &modes, &a, false, None);
+    assert_eq!(k, modes.candidates.len());
+    assert!(r.estimate > 1e-4, "estimate {:e} with mode {drop} left out", r.estimate);
 }

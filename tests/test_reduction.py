@@ -48,11 +48,13 @@ def test_modes_omega_reaches_the_mode_computation(instance):
     assert np.max(np.abs(standstill - default)) > 1e-9
 
 
-def test_auto_modes_meet_their_tolerance_through_the_fmu(instance):
-    """modes = "auto", tolerance 1e-2: the model the log reports (its kept mode counts) is the one that
-    ran (an explicit run with those counts is bit-identical), n_dof is its size (18 boundary DOF of the
-    fixed-fixed pair plus the kept modes) and below the full model's, and the RMS errors of tip.x1 and
-    root.F1 over 10-30 s against the full FE model with the same mesh, dt and alpha meet the tolerance."""
+@pytest.mark.parametrize("reduction,boundary", [(1, 12 + 6), (2, 6 + 6)])
+def test_auto_modes_meet_their_tolerance_through_the_fmu(instance, reduction, boundary):
+    """modes = "auto", tolerance 1e-2, fixed-fixed and fixed-free: the model the log reports (its kept
+    mode counts) is the one that ran (an explicit run with those counts is bit-identical), n_dof is its
+    size (the boundary DOF, 12 + 6 for the fixed-fixed pair and 6 + 6 for the fixed-free one, plus the
+    kept modes) and below the full model's, and the RMS errors of tip.x1 and root.F1 over 10-30 s
+    against the full FE model with the same mesh, dt and alpha meet the tolerance."""
     import re
     from conftest import Log, co_simulate
 
@@ -63,17 +65,17 @@ def test_auto_modes_meet_their_tolerance_through_the_fmu(instance):
     log = Log()
     inst = instance(log)
     inst.fmu.setDebugLogging(True, ["logSolver"])
-    t, auto = co_simulate(inst, steps, params={"reduction": 1, "modes": "auto", "tolerance": tol}, names=names)
+    t, auto = co_simulate(inst, steps, params={"reduction": reduction, "modes": "auto", "tolerance": tol}, names=names)
     kept = [int(k) for k in re.findall(r"\+ (\d+) of \d+ fixed-interface modes", log.text())]
     assert len(kept) == 2, log.text()
     assert "modes = auto, tolerance 1e-2" in log.text()
     n_dof = inst.get("n_dof")
-    assert n_dof == 12 + 6 + sum(kept) and n_dof < 132, (n_dof, kept)
+    assert n_dof == boundary + sum(kept) and n_dof < 132, (n_dof, kept)
     sel = t >= 10.0 - 1e-9
     for k, name in enumerate(names):
         err = np.sqrt(np.sum((auto[sel, k] - full[sel, k]) ** 2) / np.sum(full[sel, k] ** 2))
         assert err <= tol, (name, err)
-    _, explicit = co_simulate(instance(), steps, params={"reduction": 1, "modes": ",".join(map(str, kept))}, names=names)
+    _, explicit = co_simulate(instance(), steps, params={"reduction": reduction, "modes": ",".join(map(str, kept))}, names=names)
     assert np.array_equal(explicit, auto)
 
 

@@ -68,7 +68,7 @@
     <ScalarVariable name="dt" valueReference="7" description="Largest internal time step; a communication step h is split into ceil(h/dt - 1e-9) equal substeps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.02" min="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="newton_tol" valueReference="8" description="Relative Newton tolerance on residual and increment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="newton_tol" valueReference="8" description="Relative Newton tolerance: on the error left after an increment (estimated from the contraction) and on the constraint residual, times the blade length" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-8" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="max_iterations" valueReference="9" description="Newton iteration cap per step (frame updates included)" causality="parameter" variability="fixed" initial="exact">

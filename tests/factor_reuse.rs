@@ -56,7 +56,7 @@ fn a_rolled_back_state_continues_bit_for_bit() {
             s.advance(cfg.dt, &Inputs::default()).unwrap();
         }
         let saved = s.state_vector();
-        let mut continue_run = |s: &mut Scene| -> Vec<Outputs> {
+        let continue_run = |s: &mut Scene| -> Vec<Outputs> {
             (0..100)
                 .map(|_| {
                     s.advance(cfg.dt, &Inputs::default()).unwrap();

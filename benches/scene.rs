@@ -25,7 +25,7 @@ fn median(cfg: &SceneConfig, n: usize) -> Result<f64, String> {
 
 fn main() {
     let full = SceneConfig::full_fe();
-    println!("Section 5 scene, 30 s, dt = 0.02 s, alpha = 0.08 (median of 5, one thread)");
+    println!("Section 5 scene, 30 s, dt = 0.02 s, alpha = 0.08 (median of 11, one thread)");
     println!("{:<58} {:>5} {:>9} {:>10} {:>9}", "model", "DOF", "wall s", "us/step", "x real");
     let cases: Vec<(String, SceneConfig)> = vec![
         ("full FE".into(), full.clone()),
@@ -40,7 +40,7 @@ fn main() {
     ];
     for (name, cfg) in cases {
         let dof = Scene::new(&cfg).map(|s| s.n_dof()).unwrap_or(0);
-        match median(&cfg, 5) {
+        match median(&cfg, 11) {
             Ok(t) => println!("{name:<58} {dof:>5} {t:>9.3} {:>10.1} {:>9.0}", t / 1500.0 * 1e6, 30.0 / t),
             Err(e) => println!("{name:<58} {dof:>5} failed: {e}"),
         }

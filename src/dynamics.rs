@@ -268,27 +268,41 @@ fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
 /// (2061 M; 0.01: 1275 M).
 pub const REFACTOR_CONTRACTION: f64 = 0.05;
 
-/// The K̂ source (`KSource`) the work storage holds factorized. A clone holds none (`SparseKkt`'s
-/// clone has no factors until it refactorizes).
+/// The K̂ source (`KSource`) the work storage holds factorized, if `valid`; the storage is kept when
+/// it is invalidated, so that recording the next source allocates nothing. A clone holds none
+/// (`SparseKkt`'s clone has no factors until it refactorizes).
 #[derive(Debug, Default)]
-struct Factored(Option<KSource>);
+struct Factored {
+    src: Option<KSource>,
+    valid: bool,
+}
 
 impl Clone for Factored {
     fn clone(&self) -> Self {
-        Factored(None)
+        Factored::default()
     }
 }
 
 impl Factored {
+    /// What is factorized, if known.
+    fn get(&self) -> Option<&KSource> {
+        self.src.as_ref().filter(|_| self.valid)
+    }
+
+    fn invalidate(&mut self) {
+        self.valid = false;
+    }
+
     /// Records k as what is factorized (no allocation once recorded).
     fn set(&mut self, k: &KSource) {
-        match &mut self.0 {
+        match &mut self.src {
             Some(mine) => {
                 mine.dt = k.dt;
                 mine.state.assign_from(&k.state);
             }
-            None => self.0 = Some(k.clone()),
+            None => self.src = Some(k.clone()),
         }
+        self.valid = true;
     }
 }
 
@@ -334,7 +348,7 @@ impl System {
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored(None), factorizations: 0, ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -603,7 +617,7 @@ impl System {
     /// their dephasing made tip x̄1(2 s) wander by ±3e-7 m between Δt = 2.5e-3 and 3e-5 s.)
     pub fn initialize(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
         let nd = self.model.n_dof();
-        self.factored = Factored(None);
+        self.factored.invalidate();
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
         s.lam.iter_mut().for_each(|v| *v = 0.0);
         // An undeformed blade at rest is aligned with its frames by construction; the update would
@@ -838,7 +852,7 @@ impl System {
         let dt = t_end - s0.t;
         let source = s0.k_source.as_deref().filter(|k| self.settings.reuse_factorization && (k.dt - dt).abs() <= 1e-9 * dt);
         let reuse = match source {
-            Some(k) if self.factored.0.as_ref() == Some(k) => true,
+            Some(k) if self.factored.get() == Some(k) => true,
             Some(k) => {
                 self.rebuild_factors(k, inputs).is_ok()
             }
@@ -852,7 +866,7 @@ impl System {
 
     /// Assembles and factorizes K̂ at its source, as the step that recorded it did.
     fn rebuild_factors(&mut self, k: &KSource, inputs: &StepInputs) -> Result<(), SolverError> {
-        self.factored = Factored(None);
+        self.factored.invalidate();
         let (a0, a1) = self.settings.newmark.coefficients(k.dt);
         self.form_matrices(&k.state.frames);
         self.residual(&k.state, inputs, (a0, a1, 1.0), true);
@@ -902,7 +916,7 @@ impl System {
                 // when the iteration contracts slowly; the residual always uses the current matrices.
                 let phi = self.residual(&s, inputs, (a0, a1, 1.0), refactor);
                 if refactor {
-                    self.factored = Factored(None);
+                    self.factored.invalidate();
                     s.record_k_source(dt);
                     self.factorize().map_err(|e| fail(t_end, e.to_string()))?;
                     self.factored.set(s.k_source.as_deref().expect("recorded"));

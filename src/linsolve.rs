@@ -64,10 +64,13 @@ impl SparseKkt {
                 .map(|&(i, j)| s.col_range(j).start + s.row_idx_of_col_raw(j).binary_search(&i).expect("entry in pattern"))
                 .collect()
         };
-        // Supernodal numeric LU: for the banded FE blocks (bandwidth 12-18) faer's default picks the
-        // simplicial one, which costs 22 % more instructions over the Section 5 scene's full model
-        // (callgrind, 30 s: 2522 -> 1961 M instructions in all).
-        let params = LuSymbolicParams { supernodal_flop_ratio_threshold: faer::sparse::linalg::SupernodalThreshold::FORCE_SUPERNODAL, ..Default::default() };
+        // Simplicial numeric LU. With K̂'s factorization kept across steps (3 factorizations in the
+        // Section 5 scene's 1500 steps) the solves are what costs, and the simplicial ones are cheaper
+        // for the banded FE blocks (callgrind, full model, 30 s: 851 M instructions supernodal, 741 M
+        // simplicial); and faer's supernodal numeric LU allocates inside (31 allocations per
+        // factorization), the simplicial one not at all (tests/no_alloc.rs). (When every step
+        // refactorized, supernodal was 22 % cheaper.)
+        let params = LuSymbolicParams { supernodal_flop_ratio_threshold: faer::sparse::linalg::SupernodalThreshold::FORCE_SIMPLICIAL, ..Default::default() };
         let symbolic = factorize_symbolic_lu(mat.symbolic(), params).map_err(|e| format!("symbolic LU: {e:?}"))?;
         // Dense LU for small or dense systems: a reduced model's K̂ is dense blocks plus the border, and
         // faer's sparse LU pays for a pattern it cannot exploit there. Measured on the Section 5 scene

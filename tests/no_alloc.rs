@@ -1,9 +1,6 @@
 //! The step loop allocates nothing once warm (issues 2 and 4: "no allocation in the step loop"):
 //! a counting global allocator around `Scene::advance`, for the default reduced model (dense K̂), frames
-//! updated every step. The full FE model's sparse path allocates inside faer's numeric sparse LU
-//! (about 31 allocations per factorization, measured with this allocator), so there only the steps
-//! that keep the factorization (`dynamics::REFACTOR_CONTRACTION`), nearly all of them, must allocate
-//! nothing.
+//! updated every step, and for the full FE model (sparse K̂), including steps that refactorize.
 
 use flexblade::scene::{Inputs, Scene, SceneConfig};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -35,36 +32,41 @@ static GLOBAL: Counting = Counting;
 fn a_warm_step_does_not_allocate() {
     for (name, cfg) in [("fixed-fixed 3+12", SceneConfig::default()), ("fixed-free 9+12", SceneConfig { reduction: flexblade::scene::Reduction::FixedFree, ..SceneConfig::full_fe() })] {
         let mut s = Scene::new(&cfg).unwrap();
-        // Warm-up (work storage reaches its size), through the start of the load.
-        for _ in 0..50 {
-            s.advance(cfg.dt, &Inputs::default()).unwrap();
+        // Warm-up (work storage reaches its size), through the start of the load, with one change of
+        // the step length (a refactorization).
+        for h in [cfg.dt; 50].into_iter().chain([0.5 * cfg.dt, cfg.dt]) {
+            s.advance(h, &Inputs::default()).unwrap();
         }
-        let before = ALLOCS.load(Ordering::Relaxed);
-        for _ in 0..200 {
-            s.advance(cfg.dt, &Inputs::default()).unwrap();
+        // 200 steps, then changes of the step length, each forcing a refactorization.
+        let mut steps = vec![cfg.dt; 200];
+        steps.extend([0.5 * cfg.dt, cfg.dt, 0.5 * cfg.dt, cfg.dt]);
+        let (before, f0) = (ALLOCS.load(Ordering::Relaxed), s.system().factorizations);
+        for h in steps {
+            s.advance(h, &Inputs::default()).unwrap();
         }
-        let n = ALLOCS.load(Ordering::Relaxed) - before;
-        assert_eq!(n, 0, "{name}: {n} allocations in 200 steps");
+        let (n, f) = (ALLOCS.load(Ordering::Relaxed) - before, s.system().factorizations - f0);
+        assert!(f >= 4, "{name}: only {f} factorizations: the refactorizing steps were not exercised");
+        assert_eq!(n, 0, "{name}: {n} allocations in 204 steps with {f} factorizations");
     }
-    a_full_model_step_that_keeps_its_factorization_does_not_allocate();
+    a_full_model_step_does_not_allocate();
 }
 
 /// Called from the one test of this file: the counter is global, and tests run in parallel threads.
-fn a_full_model_step_that_keeps_its_factorization_does_not_allocate() {
+/// The full FE model (sparse K̂): no step allocates, neither those that keep the factorization nor
+/// those that refactorize (a new step length forces one; faer's simplicial numeric LU works in place).
+fn a_full_model_step_does_not_allocate() {
     let cfg = SceneConfig::full_fe();
     let mut s = Scene::new(&cfg).unwrap();
-    for _ in 0..50 {
-        s.advance(cfg.dt, &Inputs::default()).unwrap();
+    for h in [cfg.dt; 50].into_iter().chain([0.5 * cfg.dt, cfg.dt]) {
+        s.advance(h, &Inputs::default()).unwrap();
     }
-    let mut kept = 0;
-    for k in 0..200 {
-        let (a0, f0) = (ALLOCS.load(Ordering::Relaxed), s.system().factorizations);
-        s.advance(cfg.dt, &Inputs::default()).unwrap();
-        let (n, f) = (ALLOCS.load(Ordering::Relaxed) - a0, s.system().factorizations - f0);
-        if f == 0 {
-            kept += 1;
-            assert_eq!(n, 0, "step {k} kept its factorization and allocated {n} times");
-        }
+    let mut steps = vec![cfg.dt; 200];
+    steps.extend([0.5 * cfg.dt, cfg.dt, 0.5 * cfg.dt, cfg.dt]);
+    let (a0, f0) = (ALLOCS.load(Ordering::Relaxed), s.system().factorizations);
+    for h in steps {
+        s.advance(h, &Inputs::default()).unwrap();
     }
-    assert!(kept >= 180, "only {kept} of 200 steps kept the factorization");
+    let (n, f) = (ALLOCS.load(Ordering::Relaxed) - a0, s.system().factorizations - f0);
+    assert!(f >= 4, "only {f} factorizations: the refactorizing steps were not exercised");
+    assert_eq!(n, 0, "full FE: {n} allocations in 204 steps with {f} factorizations");
 }

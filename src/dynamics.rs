@@ -853,9 +853,7 @@ impl System {
         let source = s0.k_source.as_deref().filter(|k| self.settings.reuse_factorization && (k.dt - dt).abs() <= 1e-9 * dt);
         let reuse = match source {
             Some(k) if self.factored.get() == Some(k) => true,
-            Some(k) => {
-                self.rebuild_factors(k, inputs).is_ok()
-            }
+            Some(k) => self.rebuild_factors(k, inputs).is_ok(),
             None => false,
         };
         match self.attempt(s0, t_end, inputs, !reuse) {

@@ -28,9 +28,17 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// One test for every model: the counter is global, and tests run in parallel threads. The full FE
+/// model (sparse K̂) allocates nothing either, refactorizing or not (faer's simplicial numeric LU
+/// works in place).
 #[test]
 fn a_warm_step_does_not_allocate() {
-    for (name, cfg) in [("fixed-fixed 3+12", SceneConfig::default()), ("fixed-free 9+12", SceneConfig { reduction: flexblade::scene::Reduction::FixedFree, ..SceneConfig::full_fe() })] {
+    let models = [
+        ("fixed-fixed 3+12", SceneConfig::default()),
+        ("fixed-free 9+12", SceneConfig { reduction: flexblade::scene::Reduction::FixedFree, ..SceneConfig::full_fe() }),
+        ("full FE", SceneConfig::full_fe()),
+    ];
+    for (name, cfg) in models {
         let mut s = Scene::new(&cfg).unwrap();
         // Warm-up (work storage reaches its size), through the start of the load, with one change of
         // the step length (a refactorization).
@@ -48,25 +56,4 @@ fn a_warm_step_does_not_allocate() {
         assert!(f >= 4, "{name}: only {f} factorizations: the refactorizing steps were not exercised");
         assert_eq!(n, 0, "{name}: {n} allocations in 204 steps with {f} factorizations");
     }
-    a_full_model_step_does_not_allocate();
-}
-
-/// Called from the one test of this file: the counter is global, and tests run in parallel threads.
-/// The full FE model (sparse K̂): no step allocates, neither those that keep the factorization nor
-/// those that refactorize (a new step length forces one; faer's simplicial numeric LU works in place).
-fn a_full_model_step_does_not_allocate() {
-    let cfg = SceneConfig::full_fe();
-    let mut s = Scene::new(&cfg).unwrap();
-    for h in [cfg.dt; 50].into_iter().chain([0.5 * cfg.dt, cfg.dt]) {
-        s.advance(h, &Inputs::default()).unwrap();
-    }
-    let mut steps = vec![cfg.dt; 200];
-    steps.extend([0.5 * cfg.dt, cfg.dt, 0.5 * cfg.dt, cfg.dt]);
-    let (a0, f0) = (ALLOCS.load(Ordering::Relaxed), s.system().factorizations);
-    for h in steps {
-        s.advance(h, &Inputs::default()).unwrap();
-    }
-    let (n, f) = (ALLOCS.load(Ordering::Relaxed) - a0, s.system().factorizations - f0);
-    assert!(f >= 4, "only {f} factorizations: the refactorizing steps were not exercised");
-    assert_eq!(n, 0, "full FE: {n} allocations in 204 steps with {f} factorizations");
 }

@@ -330,7 +330,11 @@ pub struct System {
     pub factorizations: u64,
     /// The boundary nodes as the constraint rows read them, and Φ before a frame update, work storage.
     ends: Ends,
+    /// Bᵀλ gathered per boundary node (index 2 body + at_b), work storage of `residual`.
+    end_loads: Vec<[f64; 6]>,
     phi_before: Vec<f64>,
+    /// Frame gap of each body at the end of a Newton round, work storage of `attempt`.
+    gaps: Vec<f64>,
     fe_work: faer::Mat<f64>,
     fe_out: faer::Mat<f64>,
     red_work: faer::Mat<f64>,
@@ -348,7 +352,7 @@ impl System {
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), phi_before: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -540,9 +544,7 @@ impl System {
             let rk = &mut r[off..off + b.n];
             b.add_inertial_load(&f.ac_local(), &f.omega, &f.alpha, &(f.r.transpose() * g), rk);
             let (y, yd, ydd) = (self.model.body_slice(k, &s.z), self.model.body_slice(k, &s.zd), self.model.body_slice(k, &s.zdd));
-            b.mass.mul_add(-1.0, ydd, rk);
-            self.mats[k].c.mul_add(-1.0, yd, rk);
-            self.mats[k].k.mul_add(-1.0, y, rk);
+            crate::profile::ProfileMatrix::mul_add3(-1.0, (&b.mass, ydd), (&self.mats[k].c, yd), (&self.mats[k].k, y), rk);
             if assemble {
                 b.mass.for_each(|_, _, v| kkt.add(am * v));
                 self.mats[k].c.for_each(|_, _, v| kkt.add(ac * v));
@@ -555,6 +557,9 @@ impl System {
         let hub = s.hub_pose();
         let mut ends = std::mem::take(&mut self.ends);
         self.model.fill_ends(&s.z, &mut ends);
+        let mut end_loads = std::mem::take(&mut self.end_loads);
+        end_loads.clear();
+        end_loads.resize(2 * self.model.bodies.len(), [0.0; 6]);
         for i in 0..self.model.n_constraints() {
             let e = self.model.eval_row_at(i, &s.frames, &ends, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
@@ -563,12 +568,15 @@ impl System {
             let lam = s.lam[i];
             for (end, grad) in e.grads.iter() {
                 let Some(end) = end else { continue };
-                let o = self.model.observer(*end);
-                let off = self.model.offsets[end.body];
-                for (c, row) in grad.iter().zip(o.rows.iter()) {
-                    for &(j, v) in row {
-                        r[off + j] -= lam * c * v;
-                        if assemble {
+                // Bᵀλ is gathered per node and mapped through its observer once, below.
+                let g = &mut end_loads[2 * end.body + end.at_b as usize];
+                for (gc, c) in g.iter_mut().zip(grad) {
+                    *gc -= lam * c;
+                }
+                if assemble {
+                    let o = self.model.observer(*end);
+                    for (c, row) in grad.iter().zip(o.rows.iter()) {
+                        for &(_, v) in row {
                             kkt.add(cs * c * v);
                             kkt.add(cs * c * v);
                         }
@@ -576,11 +584,18 @@ impl System {
                 }
             }
         }
+        for (idx, g) in end_loads.iter().enumerate() {
+            let end = End { body: idx / 2, at_b: idx % 2 == 1 };
+            let off = self.model.offsets[end.body];
+            let n = self.model.bodies[end.body].n;
+            self.model.observer(end).add_transpose(g, &mut r[off..off + n]);
+        }
         self.add_hub_inertia(s, am, ac, &mut r, assemble.then_some(&mut kkt));
         debug_assert!(!assemble || kkt.complete());
         self.rhs = r;
         self.kkt = Some(kkt);
         self.ends = ends;
+        self.end_loads = end_loads;
         worst
     }
 
@@ -594,14 +609,14 @@ impl System {
         }
     }
 
-    /// max |Φ| over the constraint rows at a state (rotation rows scaled by the blade length), m.
+    /// max |Φ| over the constraint rows at a state (rotation rows scaled by the blade length), m;
+    /// records Φ as `record_constraints` does (the converged state is the one a frame update starts
+    /// from).
     fn constraint_violation(&mut self, s: &State) -> f64 {
-        let hub = s.hub_pose();
-        self.model.fill_ends(&s.z, &mut self.ends);
+        self.record_constraints(s);
         (0..self.model.n_constraints()).fold(0.0, |worst: f64, i| {
-            let e = self.model.eval_row_at(i, &s.frames, &self.ends, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
-            worst.max(e.value.abs() * scale)
+            worst.max(self.phi_before[i].abs() * scale)
         })
     }
 
@@ -980,14 +995,21 @@ impl System {
             };
             s.residual = residual;
             // Frame updates (Section 4): every step by default, else when a gap exceeds the tolerance.
-            s.gap = (0..self.model.bodies.len()).map(|k| self.gap(k, &s.z)).fold(0.0, f64::max);
+            let mut gaps = std::mem::take(&mut self.gaps);
+            gaps.clear();
+            gaps.extend((0..self.model.bodies.len()).map(|k| self.gap(k, &s.z)));
+            s.gap = gaps.iter().copied().fold(0.0, f64::max);
+            self.gaps = gaps;
             if !self.settings.update_frames {
                 break;
             }
-            self.record_constraints(&s);
+            // A converged iteration has just recorded Φ at this state (`constraint_violation`).
+            if residual.is_nan() {
+                self.record_constraints(&s);
+            }
             let mut any = false;
             for k in 0..self.model.bodies.len() {
-                let (gap, lk) = (self.gap(k, &s.z), self.model.bodies[k].length);
+                let (gap, lk) = (self.gaps[k], self.model.bodies[k].length);
                 let need = if self.settings.frame_update_tol == 0.0 {
                     !updated_once || gap > self.settings.frame_gap_tol * lk
                 } else {

@@ -107,21 +107,13 @@ impl ProfileMatrix {
 
     /// self = Σ c_k A_k, all on the same pattern.
     pub fn set_lincomb(&mut self, terms: &[(f64, &ProfileMatrix)]) {
-        // Four terms per pass over the values: the passes, not the arithmetic, cost (11 terms for K
-        // of a frame, callgrind: one pass per term was 13 % of the reduced Section 5 step).
         debug_assert!(terms.iter().all(|(_, a)| self.same_pattern(a)));
+        let n = self.val.len();
         let mut first = true;
         for group in terms.chunks(4) {
             let c = |k: usize| group.get(k).map_or(0.0, |t| t.0);
-            let a = |k: usize| group.get(k).map_or(&group[0].1.val[..], |t| &t.1.val[..]);
-            let (c0, c1, c2, c3) = (c(0), c(1), c(2), c(3));
-            let (a0, a1, a2, a3) = (a(0), a(1), a(2), a(3));
-            let it = self.val.iter_mut().zip(a0).zip(a1).zip(a2).zip(a3);
-            if first {
-                it.for_each(|((((v, x0), x1), x2), x3)| *v = c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3);
-            } else {
-                it.for_each(|((((v, x0), x1), x2), x3)| *v += c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3);
-            }
+            let a = |k: usize| group.get(k).map_or(&group[0].1.val[..n], |t| &t.1.val[..n]);
+            simd::lincomb4(&mut self.val, [c(0), c(1), c(2), c(3)], [a(0), a(1), a(2), a(3)], first);
             first = false;
         }
         if first {
@@ -139,10 +131,14 @@ impl ProfileMatrix {
 
     /// y += c · A x.
     pub fn mul_add(&self, c: f64, x: &[f64], y: &mut [f64]) {
-        for i in 0..self.n {
-            let (a, b) = self.row_range(i);
-            y[i] += c * dot(self.row(i), &x[a..b]);
-        }
+        simd::mul_add3(self.n, &self.lo, &self.start, [(&self.val, x), (&self.val, x), (&self.val, x)], 1, c, y);
+    }
+
+    /// y += c · (A x + B u + C v) for A, B, C on this pattern (one pass over the rows).
+    pub fn mul_add3(c: f64, a: (&ProfileMatrix, &[f64]), b: (&ProfileMatrix, &[f64]), d: (&ProfileMatrix, &[f64]), y: &mut [f64]) {
+        debug_assert!(a.0.same_pattern(b.0) && a.0.same_pattern(d.0));
+        let m = a.0;
+        simd::mul_add3(m.n, &m.lo, &m.start, [(&a.0.val, a.1), (&b.0.val, b.1), (&d.0.val, d.1)], 3, c, y);
     }
 
     /// xᵀ A y.
@@ -187,6 +183,138 @@ impl ProfileMatrix {
             let (a, _) = self.row_range(i);
             for (k, v) in self.row(i).iter().enumerate() {
                 f(i, a + k, *v);
+            }
+        }
+    }
+}
+
+/// The kernels of the step, compiled twice: for the baseline and, chosen at run time, for AVX2 and
+/// FMA (the reduced bodies' dense 15 x 15 and 18 x 18 blocks: forming C and K and the residual's
+/// matrix-vector products were 34 % of the reduced Section 5 step in scalar code).
+mod simd {
+    #[inline(always)]
+    fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+        if FMA { a.mul_add(b, c) } else { a * b + c }
+    }
+
+    #[inline(always)]
+    fn lincomb4_imp<const FMA: bool>(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
+        let n = v.len();
+        let (a0, a1, a2, a3) = (&a[0][..n], &a[1][..n], &a[2][..n], &a[3][..n]);
+        for i in 0..n {
+            let base = if first { 0.0 } else { v[i] };
+            v[i] = madd::<FMA>(c[3], a3[i], madd::<FMA>(c[2], a2[i], madd::<FMA>(c[1], a1[i], madd::<FMA>(c[0], a0[i], base))));
+        }
+    }
+
+    /// y_i += c Σ_t (A_t x_t)_i: the row's products of every term in one set of four lanes, reduced
+    /// once per row (a separate dot per term spent more on its reduction and tail than on the
+    /// products of a reduced body's 15- or 18-entry rows).
+    #[inline(always)]
+    fn mul_add3_imp<const FMA: bool>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
+        for i in 0..n {
+            let (s, e) = (start[i], start[i + 1]);
+            let (a, b) = (lo[i], lo[i] + e - s);
+            let mut acc = [0.0; 4];
+            let mut tail = 0.0;
+            for (m, x) in t.iter().take(terms) {
+                let (m, x) = (&m[s..e], &x[a..b]);
+                let ((cm, rm), (cx, rx)) = (m.as_chunks::<4>(), x.as_chunks::<4>());
+                for (p, q) in rm.iter().zip(rx) {
+                    tail = madd::<FMA>(*p, *q, tail);
+                }
+                for j in 0..cm.len().min(cx.len()) {
+                    let (p, q) = (&cm[j], &cx[j]);
+                    for k in 0..4 {
+                        acc[k] = madd::<FMA>(p[k], q[k], acc[k]);
+                    }
+                }
+            }
+            y[i] += c * ((acc[0] + acc[2]) + (acc[1] + acc[3]) + tail);
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    fn avx2_fma() -> bool {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn lincomb4_avx(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
+        lincomb4_imp::<true>(v, c, a, first)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn mul_add3_avx(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
+        mul_add3_imp::<true>(n, lo, start, t, terms, c, y)
+    }
+
+    /// v = Σ c_k a_k (+ v unless `first`), element by element.
+    pub fn lincomb4(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_fma() {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { lincomb4_avx(v, c, a, first) };
+        }
+        lincomb4_imp::<false>(v, c, a, first)
+    }
+
+    /// y_i += c Σ_t (A_t x_t)_i over the first `terms` of t, the A_t stored on the profile (lo, start).
+    pub fn mul_add3(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_fma() {
+            // SAFETY: as above.
+            return unsafe { mul_add3_avx(n, lo, start, t, terms, c, y) };
+        }
+        mul_add3_imp::<false>(n, lo, start, t, terms, c, y)
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+
+        /// Both compilations against plain sums, on rows whose lengths cover every tail (0-3).
+        #[test]
+        fn both_compilations_agree_with_plain_sums() {
+            let n = 11;
+            let lo: Vec<usize> = (0..n).map(|i| i / 3).collect();
+            let mut start = vec![0];
+            for i in 0..n {
+                start.push(start[i] + n - lo[i]);
+            }
+            let m = start[n];
+            let vals: Vec<Vec<f64>> = (0..3).map(|t| (0..m).map(|k| ((k * 7 + t * 3) % 13) as f64 - 6.0).collect()).collect();
+            let xs: Vec<Vec<f64>> = (0..3).map(|t| (0..n).map(|j| (j as f64 + t as f64).sin()).collect()).collect();
+            let t = [(&vals[0][..], &xs[0][..]), (&vals[1][..], &xs[1][..]), (&vals[2][..], &xs[2][..])];
+            let want: Vec<f64> = (0..n)
+                .map(|i| 1.0 - 2.0 * (0..3).map(|k| (lo[i]..n).map(|j| vals[k][start[i] + j - lo[i]] * xs[k][j]).sum::<f64>()).sum::<f64>())
+                .collect();
+            let c = [0.5, -1.5, 2.0, 3.0];
+            let want_lin: Vec<f64> = (0..m).map(|k| 1.0 + c[0] * vals[0][k] + c[1] * vals[1][k] + c[2] * vals[2][k] + c[3] * vals[0][k]).collect();
+            let mut runs: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
+            let mut y = vec![1.0; n];
+            mul_add3_imp::<false>(n, &lo, &start, t, 3, -2.0, &mut y);
+            let mut v = vec![1.0; m];
+            lincomb4_imp::<false>(&mut v, c, [&vals[0], &vals[1], &vals[2], &vals[0]], false);
+            runs.push((y, v));
+            #[cfg(target_arch = "x86_64")]
+            if avx2_fma() {
+                let mut y = vec![1.0; n];
+                // SAFETY: the CPU has the features.
+                unsafe { mul_add3_avx(n, &lo, &start, t, 3, -2.0, &mut y) };
+                let mut v = vec![1.0; m];
+                unsafe { lincomb4_avx(&mut v, c, [&vals[0], &vals[1], &vals[2], &vals[0]], false) };
+                runs.push((y, v));
+            }
+            for (y, v) in &runs {
+                for (a, b) in y.iter().zip(&want) {
+                    assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
+                }
+                for (a, b) in v.iter().zip(&want_lin) {
+                    assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
+                }
             }
         }
     }

@@ -13,14 +13,32 @@ use nalgebra::{Matrix3, Vector3};
 /// Sparse rows that read point values (u1, u2, u3, φ1, φ2, φ3) out of a generalized coordinate vector.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Observer {
+    /// The nonzero entries (column, value) of each row; their order is the assembly order.
     pub rows: [Vec<(usize, f64)>; 6],
+    /// Each row as one contiguous run (first column, values with the gaps zero), for the kernels: a
+    /// reduced body's rows are full, and reading them through the index list cost 4 % of its step.
+    runs: [(usize, Vec<f64>); 6],
 }
 
 impl Observer {
+    pub fn new(rows: [Vec<(usize, f64)>; 6]) -> Self {
+        let runs = std::array::from_fn(|r| {
+            let row = &rows[r];
+            let lo = row.iter().map(|e| e.0).min().unwrap_or(0);
+            let hi = row.iter().map(|e| e.0 + 1).max().unwrap_or(0);
+            let mut v = vec![0.0; hi.saturating_sub(lo)];
+            for &(j, x) in row {
+                v[j - lo] += x;
+            }
+            (lo, v)
+        });
+        Observer { rows, runs }
+    }
     /// Value of row r for coordinates x.
     #[inline]
     pub fn value(&self, r: usize, x: &[f64]) -> f64 {
-        self.rows[r].iter().map(|&(j, v)| v * x[j]).sum()
+        let (lo, v) = &self.runs[r];
+        dot(v, &x[*lo..*lo + v.len()])
     }
     pub fn displacement(&self, x: &[f64]) -> Vector3<f64> {
         Vector3::new(self.value(0, x), self.value(1, x), self.value(2, x))
@@ -30,17 +48,17 @@ impl Observer {
     }
     /// g += Σ_r c_r · row_r (the transpose applied to a 6-vector c).
     pub fn add_transpose(&self, c: &[f64; 6], g: &mut [f64]) {
-        for (r, row) in self.rows.iter().enumerate() {
+        for (r, (lo, v)) in self.runs.iter().enumerate() {
             if c[r] != 0.0 {
-                for &(j, v) in row {
-                    g[j] += c[r] * v;
+                for (gj, vj) in g[*lo..*lo + v.len()].iter_mut().zip(v) {
+                    *gj += c[r] * vj;
                 }
             }
         }
     }
     /// Observer of node k of an FE body (unit rows).
     pub fn fe_node(k: usize) -> Self {
-        Observer { rows: std::array::from_fn(|r| vec![(6 * k + r, 1.0)]) }
+        Observer::new(std::array::from_fn(|r| vec![(6 * k + r, 1.0)]))
     }
 }
 
@@ -82,9 +100,7 @@ impl FeMesh {
     /// Observer of the FE coordinates at reference position s3.
     pub fn observer(&self, s3: f64) -> Observer {
         let (e, rows) = self.point_rows(s3);
-        Observer {
-            rows: std::array::from_fn(|r| (0..12).filter(|&c| rows[r][c] != 0.0).map(|c| (6 * e + c, rows[r][c])).collect()),
-        }
+        Observer::new(std::array::from_fn(|r| (0..12).filter(|&c| rows[r][c] != 0.0).map(|c| (6 * e + c, rows[r][c])).collect()))
     }
 }
 

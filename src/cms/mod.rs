@@ -533,17 +533,15 @@ fn project_vec(v: &[f64], a: &Mat<f64>) -> Vec<f64> {
 
 /// An observer of FE coordinates composed with y = A w.
 pub fn project_observer(o: &Observer, a: &Mat<f64>) -> Observer {
-    Observer {
-        rows: std::array::from_fn(|r| {
-            let mut row = vec![0.0; a.ncols()];
-            for &(i, v) in &o.rows[r] {
-                for (j, x) in row.iter_mut().enumerate() {
-                    *x += v * a[(i, j)];
-                }
+    Observer::new(std::array::from_fn(|r| {
+        let mut row = vec![0.0; a.ncols()];
+        for &(i, v) in &o.rows[r] {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x += v * a[(i, j)];
             }
-            row.into_iter().enumerate().filter(|(_, x)| *x != 0.0).collect()
-        }),
-    }
+        }
+        row.into_iter().enumerate().filter(|(_, x)| *x != 0.0).collect()
+    }))
 }
 
 /// The reduced substructure (Eqs. 30-31): every matrix and inertia integral projected once, so that

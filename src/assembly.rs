@@ -15,17 +15,23 @@ pub struct HubPose {
     pub pitch: f64,
     pub x: Vector3<f64>,
     pub r: Matrix3<f64>,
+    /// `spin_vector`, formed once (the rows read it for every evaluation).
+    spin: Vector3<f64>,
 }
 
 impl HubPose {
+    pub fn new(psi: f64, pitch: f64, x: Vector3<f64>, r: Matrix3<f64>) -> Self {
+        HubPose { psi, pitch, x, r, spin: r * Vector3::new(0.0, -psi.sin(), psi.cos()) }
+    }
+
     /// The hub at the origin, unrotated, at angle ψ with the given pitch.
     pub fn fixed(psi: f64, pitch: f64) -> Self {
-        HubPose { psi, pitch, x: Vector3::zeros(), r: Matrix3::identity() }
+        HubPose::new(psi, pitch, Vector3::zeros(), Matrix3::identity())
     }
 
     /// The hub's x3 axis turned by ψ about its x1, R_hub (0, −sin ψ, cos ψ), fixed components.
     fn spin_vector(&self) -> Vector3<f64> {
-        self.r * Vector3::new(0.0, -self.psi.sin(), self.psi.cos())
+        self.spin
     }
 }
 
@@ -79,6 +85,8 @@ pub struct NodeValues {
 pub struct Ends {
     u: Vec<Vector3<f64>>,
     rot: Vec<Matrix3<f64>>,
+    /// Fixed-frame positions x̄_c + R (s + u) (`Model::node_position`).
+    x: Vec<Vector3<f64>>,
 }
 
 impl Ends {
@@ -150,32 +158,34 @@ impl Model {
     }
 
     /// Fills `ends` with the boundary nodes' displacement and exp(φ̃) for coordinates z.
-    pub fn fill_ends(&self, z: &[f64], ends: &mut Ends) {
+    pub fn fill_ends(&self, z: &[f64], frames: &[Frame], ends: &mut Ends) {
         let n = 2 * self.bodies.len();
         ends.u.resize(n, Vector3::zeros());
         ends.rot.resize(n, Matrix3::identity());
+        ends.x.resize(n, Vector3::zeros());
         for body in 0..self.bodies.len() {
+            let f = &frames[body];
             for at_b in [false, true] {
                 let e = End { body, at_b };
                 let v = self.node_values(e, z);
+                let s = Vector3::new(0.0, 0.0, if at_b { self.bodies[body].length } else { 0.0 });
                 ends.u[Ends::idx(e)] = v.u;
                 ends.rot[Ends::idx(e)] = rodrigues(&v.phi);
+                ends.x[Ends::idx(e)] = f.xc + f.r * (s + v.u);
             }
         }
     }
 
     /// `fill_ends` into a new value.
-    pub fn ends(&self, z: &[f64]) -> Ends {
+    pub fn ends(&self, z: &[f64], frames: &[Frame]) -> Ends {
         let mut e = Ends::default();
-        self.fill_ends(z, &mut e);
+        self.fill_ends(z, frames, &mut e);
         e
     }
 
     /// Fixed-frame position x̄_c + R (s + u) of a boundary node (Eq. 2).
-    fn node_position(&self, e: End, frames: &[Frame], ends: &Ends) -> Vector3<f64> {
-        let f = &frames[e.body];
-        let s = Vector3::new(0.0, 0.0, if e.at_b { self.bodies[e.body].length } else { 0.0 });
-        f.xc + f.r * (s + ends.u[Ends::idx(e)])
+    fn node_position(&self, e: End, _frames: &[Frame], ends: &Ends) -> Vector3<f64> {
+        ends.x[Ends::idx(e)]
     }
 
     /// R* n of Eq. 17 with the node rotation taken exactly, R* = R exp(φ̃), in frame components
@@ -211,7 +221,7 @@ impl Model {
     /// prescribed pose. The pitch turns the root's body vectors of the rows against the hub by −pitch
     /// about the body x3, so that the root is held at R_hub · R_x(ψ) · R_x3(pitch).
     pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], hub: &HubPose) -> RowEval {
-        self.eval_row_at(i, frames, &self.ends(z), hub)
+        self.eval_row_at(i, frames, &self.ends(z, frames), hub)
     }
 
     /// `eval_row` with the boundary nodes read already (`fill_ends`).
@@ -223,8 +233,9 @@ impl Model {
                 let gb = match b {
                     Some(b) => {
                         d -= self.node_position(*b, frames, ends);
-                        let rab = ra.transpose() * frames[b.body].r;
-                        (Some(*b), [-rab[(*k, 0)], -rab[(*k, 1)], -rab[(*k, 2)], 0.0, 0.0, 0.0])
+                        // Row k of Rₐᵀ R_b.
+                        let (rk, rb) = (ra.column(*k), &frames[b.body].r);
+                        (Some(*b), [-rk.dot(&rb.column(0)), -rk.dot(&rb.column(1)), -rk.dot(&rb.column(2)), 0.0, 0.0, 0.0])
                     }
                     None => (None, [0.0; 6]),
                 };

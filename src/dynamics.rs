@@ -232,7 +232,7 @@ impl State {
 
     /// The pose the root rows hold the blade to (hub centre and rotation, ψ, pitch).
     pub fn hub_pose(&self) -> HubPose {
-        HubPose { psi: self.psi, pitch: self.pitch, x: self.hub_x, r: crate::frame::rodrigues(&self.hub_theta) }
+        HubPose::new(self.psi, self.pitch, self.hub_x, crate::frame::rodrigues(&self.hub_theta))
     }
 }
 
@@ -335,6 +335,8 @@ pub struct System {
     phi_before: Vec<f64>,
     /// Frame gap of each body at the end of a Newton round, work storage of `attempt`.
     gaps: Vec<f64>,
+    /// The frames C and K (`mats`) were last formed in.
+    formed_at: Vec<Frame>,
     fe_work: faer::Mat<f64>,
     fe_out: faer::Mat<f64>,
     red_work: faer::Mat<f64>,
@@ -352,7 +354,7 @@ impl System {
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -430,6 +432,8 @@ impl System {
         for (k, b) in self.model.bodies.iter().enumerate() {
             self.mats[k].form(b, &frames[k], self.settings.geometric_stiffness);
         }
+        self.formed_at.clear();
+        self.formed_at.extend_from_slice(frames);
     }
 
     /// External generalized forces at time t (Eq. 55 load, F_ext, root torque), added into f.
@@ -556,7 +560,7 @@ impl System {
         let mut worst: f64 = 0.0;
         let hub = s.hub_pose();
         let mut ends = std::mem::take(&mut self.ends);
-        self.model.fill_ends(&s.z, &mut ends);
+        self.model.fill_ends(&s.z, &s.frames, &mut ends);
         let mut end_loads = std::mem::take(&mut self.end_loads);
         end_loads.clear();
         end_loads.resize(2 * self.model.bodies.len(), [0.0; 6]);
@@ -602,7 +606,7 @@ impl System {
     /// Records Φ at a state, for `close_joints` with `relative`.
     fn record_constraints(&mut self, s: &State) {
         let hub = s.hub_pose();
-        self.model.fill_ends(&s.z, &mut self.ends);
+        self.model.fill_ends(&s.z, &s.frames, &mut self.ends);
         self.phi_before.resize(self.model.n_constraints(), 0.0);
         for i in 0..self.model.n_constraints() {
             self.phi_before[i] = self.model.eval_row_at(i, &s.frames, &self.ends, &hub).value;
@@ -686,7 +690,7 @@ impl System {
     fn close_joints(&mut self, s: &mut State, tol: f64, relative: bool) -> Result<f64, SolverError> {
         let nd = self.model.n_dof();
         let hub = s.hub_pose();
-        self.model.fill_ends(&s.z, &mut self.ends);
+        self.model.fill_ends(&s.z, &s.frames, &mut self.ends);
         let mut phi: f64 = 0.0;
         self.rhs[..nd].iter_mut().for_each(|v| *v = 0.0);
         for i in 0..self.model.n_constraints() {
@@ -920,8 +924,17 @@ impl System {
         let every_step = self.settings.update_frames && self.settings.frame_update_tol == 0.0;
         let fail = |t: f64, msg: String| SolverError::step(t, msg);
         loop {
-            // Newton iteration with the frames held (Eqs. 39-40).
-            self.form_matrices(&s.frames);
+            // Newton iteration with the frames held (Eqs. 39-40). The one correction made before the
+            // first frame update only places the updated frames, which the equations are then
+            // solved in: it uses the step start's C and K (formed already when the last step ended
+            // there), unless it assembles K̂, whose source (`State::k_source`) is the predicted state.
+            if every_step && !updated_once && !refactor {
+                if self.formed_at != s0.frames {
+                    self.form_matrices(&s0.frames);
+                }
+            } else {
+                self.form_matrices(&s.frames);
+            }
             let mut have_increment = false;
             prev_dz = f64::INFINITY;
             let residual = loop {

@@ -73,28 +73,29 @@ pub struct NodeMotion {
 /// φ̇' = Q (ω + φ̇) − ω', φ̈' = Q (α + ω × φ̇ + φ̈) − α' − ω' × φ̇', with Q = R'ᵀ R.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RatesMap {
+    /// Q = R'ᵀ R, and the affine maps below with Q, ω̃, α̃ (old frame) and ω̃', α̃' (new) folded in.
     q: Matrix3<f64>,
-    qw: Matrix3<f64>,
-    qa: Matrix3<f64>,
-    wn: Matrix3<f64>,
-    an: Matrix3<f64>,
-    d0: Vector3<f64>,
-    dv: Vector3<f64>,
-    da: Vector3<f64>,
-    om: Vector3<f64>,
-    al: Vector3<f64>,
-    om_new: Vector3<f64>,
-    al_new: Vector3<f64>,
+    /// ẋ' = cv + bx x + Q ẋ.
+    cv: Vector3<f64>,
+    bx: Matrix3<f64>,
+    /// ẍ' = ca + cx x + cxd ẋ + Q ẍ.
+    ca: Vector3<f64>,
+    cx: Matrix3<f64>,
+    cxd: Matrix3<f64>,
+    /// φ̇' = cp + Q φ̇.
+    cp: Vector3<f64>,
+    /// φ̈' = cpp + pd φ̇ + Q φ̈.
+    cpp: Vector3<f64>,
+    pd: Matrix3<f64>,
 }
 
 impl RatesMap {
     /// (ẋ', ẍ', φ̇', φ̈') in the new frame of a point with relative motion m in the old one.
     pub fn apply(&self, m: &NodeMotion) -> [Vector3<f64>; 4] {
-        let x2 = self.d0 + self.q * m.x;
-        let xd2 = self.dv + self.qw * m.x + self.q * m.xd - self.wn * x2;
-        let xdd2 = self.da + self.qa * m.x + 2.0 * (self.qw * m.xd) + self.q * m.xdd - self.an * x2 - 2.0 * (self.wn * xd2);
-        let phid2 = self.q * (self.om + m.phid) - self.om_new;
-        let phidd2 = self.q * (self.al + self.om.cross(&m.phid) + m.phidd) - self.al_new - self.om_new.cross(&phid2);
+        let xd2 = self.cv + self.bx * m.x + self.q * m.xd;
+        let xdd2 = self.ca + self.cx * m.x + self.cxd * m.xd + self.q * m.xdd;
+        let phid2 = self.cp + self.q * m.phid;
+        let phidd2 = self.cpp + self.pd * m.phid + self.q * m.phidd;
         [xd2, xdd2, phid2, phidd2]
     }
 }
@@ -191,22 +192,30 @@ impl Frame {
     /// The map of relative rates from this frame to `new` (`relative_motion` of `point_kinematics` and
     /// `point_rotation`, without the orientations), formed once for all the nodes of a body.
     pub fn rates_map(&self, new: &Frame) -> RatesMap {
+        // With x' = d0 + Q x, the relative motion seen from the new frame:
+        //   ẋ' = dv + Q ω̃ x + Q ẋ − ω̃' x',
+        //   ẍ' = da + Q (α̃ + ω̃ ω̃) x + 2 Q ω̃ ẋ + Q ẍ − (α̃' + ω̃' ω̃') x' − 2 ω̃' ẋ',
+        //   φ̇' = Q (ω + φ̇) − ω',  φ̈' = Q (α + ω × φ̇ + φ̈) − α' − ω' × φ̇',
+        // each collected into a constant, a part linear in x (or φ̇) and the rest.
         let rt = new.r.transpose();
         let q = rt * self.r;
         let (w, al) = (skew(&self.omega), skew(&self.alpha));
+        let (wn, an) = (skew(&new.omega), skew(&new.alpha) + skew(&new.omega) * skew(&new.omega));
+        let (qw, qa) = (q * w, q * (al + w * w));
+        let (d0, dv, da) = (rt * (self.xc - new.xc), rt * (self.vc - new.vc), rt * (self.ac - new.ac));
+        let cv = dv - wn * d0;
+        let bx = qw - wn * q;
+        let cp = q * self.omega - new.omega;
         RatesMap {
             q,
-            qw: q * w,
-            qa: q * (al + w * w),
-            wn: skew(&new.omega),
-            an: skew(&new.alpha) + skew(&new.omega) * skew(&new.omega),
-            d0: rt * (self.xc - new.xc),
-            dv: rt * (self.vc - new.vc),
-            da: rt * (self.ac - new.ac),
-            om: self.omega,
-            al: self.alpha,
-            om_new: new.omega,
-            al_new: new.alpha,
+            cv,
+            bx,
+            ca: da - an * d0 - 2.0 * (wn * cv),
+            cx: qa - an * q - 2.0 * (wn * bx),
+            cxd: 2.0 * (qw - wn * q),
+            cp,
+            cpp: q * self.alpha - new.alpha - new.omega.cross(&cp),
+            pd: q * w - wn * q,
         }
     }
 

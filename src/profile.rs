@@ -207,30 +207,62 @@ mod simd {
         }
     }
 
-    /// y_i += c Σ_t (A_t x_t)_i: the row's products of every term in one set of four lanes, reduced
-    /// once per row (a separate dot per term spent more on its reduction and tail than on the
-    /// products of a reduced body's 15- or 18-entry rows).
+    /// y_i += c Σ_t (A_t x_t)_i. Rows are taken four at a time where they store the same columns
+    /// (every row of a reduced body, and the first four of each node's six in an FE body), so that each
+    /// load of x serves four rows; each row's products of every term go into one set of four lanes,
+    /// reduced once (a dot per row and term spent more on its reduction and tail than on the products
+    /// of a reduced body's 15- or 18-entry rows).
     #[inline(always)]
     fn mul_add3_imp<const FMA: bool>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
-        for i in 0..n {
+        let reduce = |a: [f64; 4], tail: f64| (a[0] + a[2]) + (a[1] + a[3]) + tail;
+        let mut i = 0;
+        while i < n {
             let (s, e) = (start[i], start[i + 1]);
-            let (a, b) = (lo[i], lo[i] + e - s);
-            let mut acc = [0.0; 4];
-            let mut tail = 0.0;
-            for (m, x) in t.iter().take(terms) {
-                let (m, x) = (&m[s..e], &x[a..b]);
-                let ((cm, rm), (cx, rx)) = (m.as_chunks::<4>(), x.as_chunks::<4>());
-                for (p, q) in rm.iter().zip(rx) {
-                    tail = madd::<FMA>(*p, *q, tail);
-                }
-                for j in 0..cm.len().min(cx.len()) {
-                    let (p, q) = (&cm[j], &cx[j]);
-                    for k in 0..4 {
-                        acc[k] = madd::<FMA>(p[k], q[k], acc[k]);
+            let len = e - s;
+            let a = lo[i];
+            if i + 4 <= n && (1..4).all(|r| lo[i + r] == a && start[i + r + 1] - start[i + r] == len) {
+                let mut acc = [[0.0; 4]; 4];
+                let mut tail = [0.0; 4];
+                for (m, x) in t.iter().take(terms) {
+                    let (xc, xr) = x[a..a + len].as_chunks::<4>();
+                    let rows: [(&[[f64; 4]], &[f64]); 4] = std::array::from_fn(|r| m[start[i + r]..start[i + r] + len].as_chunks::<4>());
+                    for j in 0..xc.len() {
+                        let xj = &xc[j];
+                        for r in 0..4 {
+                            let mj = &rows[r].0[j];
+                            for k in 0..4 {
+                                acc[r][k] = madd::<FMA>(mj[k], xj[k], acc[r][k]);
+                            }
+                        }
+                    }
+                    for r in 0..4 {
+                        for (p, q) in rows[r].1.iter().zip(xr) {
+                            tail[r] = madd::<FMA>(*p, *q, tail[r]);
+                        }
                     }
                 }
+                for r in 0..4 {
+                    y[i + r] += c * reduce(acc[r], tail[r]);
+                }
+                i += 4;
+            } else {
+                let mut acc = [0.0; 4];
+                let mut tail = 0.0;
+                for (m, x) in t.iter().take(terms) {
+                    let ((cm, rm), (cx, rx)) = (m[s..e].as_chunks::<4>(), x[a..a + len].as_chunks::<4>());
+                    for (p, q) in rm.iter().zip(rx) {
+                        tail = madd::<FMA>(*p, *q, tail);
+                    }
+                    for j in 0..cm.len().min(cx.len()) {
+                        let (p, q) = (&cm[j], &cx[j]);
+                        for k in 0..4 {
+                            acc[k] = madd::<FMA>(p[k], q[k], acc[k]);
+                        }
+                    }
+                }
+                y[i] += c * reduce(acc, tail);
+                i += 1;
             }
-            y[i] += c * ((acc[0] + acc[2]) + (acc[1] + acc[3]) + tail);
         }
     }
 
@@ -278,8 +310,14 @@ mod simd {
         /// Both compilations against plain sums, on rows whose lengths cover every tail (0-3).
         #[test]
         fn both_compilations_agree_with_plain_sums() {
-            let n = 11;
-            let lo: Vec<usize> = (0..n).map(|i| i / 3).collect();
+            // Rows in runs of five with equal columns (a block of four and a single), every tail length.
+            for n in [11, 12, 15] {
+                check(n);
+            }
+        }
+
+        fn check(n: usize) {
+            let lo: Vec<usize> = (0..n).map(|i| i / 5).collect();
             let mut start = vec![0];
             for i in 0..n {
                 start.push(start[i] + n - lo[i]);

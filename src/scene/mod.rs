@@ -527,7 +527,7 @@ impl Scene {
         let pose = s.hub_pose();
         // The rotor axis: the hub's x1, through the hub centre.
         let axis = pose.r * Vector3::x();
-        let ends = m.ends(&s.z);
+        let ends = m.ends(&s.z, &s.frames);
         for (i, row) in m.rows.iter().enumerate() {
             match row {
                 Row::RootOnHub { .. } => {

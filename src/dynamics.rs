@@ -703,7 +703,7 @@ impl System {
         if phi <= tol {
             return Ok(phi);
         }
-        let dz = self.solve()?;
+        let dz = self.solve_with(true)?;
         for (z, d) in s.z.iter_mut().zip(&dz[..nd]) {
             *z += d;
         }
@@ -720,11 +720,17 @@ impl System {
     /// Solves K̂ Δz = r with the last factorization; returns Δz with the multiplier part unscaled, in
     /// the work vector that `give_back` returns.
     fn solve(&mut self) -> Result<Vec<f64>, SolverError> {
+        self.solve_with(false)
+    }
+
+    /// `solve`; with `constraints_only`, for a right-hand side that is zero in the equations of motion.
+    fn solve_with(&mut self, constraints_only: bool) -> Result<Vec<f64>, SolverError> {
         let nd = self.model.n_dof();
         let mut x = std::mem::take(&mut self.dz);
         x.resize(self.rhs.len(), 0.0);
         x.copy_from_slice(&self.rhs);
-        self.kkt.as_mut().expect("K̂ storage").solve(&mut x);
+        let kkt = self.kkt.as_mut().expect("K̂ storage");
+        if constraints_only { kkt.solve_tail(&mut x, nd) } else { kkt.solve(&mut x) }
         for v in x[nd..].iter_mut() {
             *v *= self.cscale;
         }

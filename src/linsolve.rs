@@ -151,6 +151,22 @@ impl SparseKkt {
             .map_err(|e| format!("LU factorization failed: {e:?}"))
     }
 
+    /// `solve` for a right-hand side whose first `head` entries are zero (a constraint-only
+    /// correction): with the inverse, the product with its last columns alone.
+    pub fn solve_tail(&mut self, x: &mut [f64], head: usize) {
+        debug_assert!(x[..head].iter().all(|v| *v == 0.0));
+        if let Some(d) = self.dense.as_mut() {
+            let n = self.n;
+            d.tmp[..n - head].copy_from_slice(&x[head..]);
+            let inv = faer::MatRef::from_column_major_slice_with_stride(&d.inv, n, n, d.ld).subcols(head, n - head);
+            let b = faer::MatRef::from_column_major_slice(&d.tmp[..n - head], n - head, 1);
+            let out = faer::MatMut::from_column_major_slice_mut(x, n, 1);
+            faer::linalg::matmul::matmul(out, faer::Accum::Replace, inv, b, 1.0, Par::Seq);
+            return;
+        }
+        self.solve(x);
+    }
+
     /// Solves with the last factorization, in place.
     pub fn solve(&mut self, x: &mut [f64]) {
         if let Some(d) = self.dense.as_mut() {
@@ -169,6 +185,35 @@ impl SparseKkt {
         lu.solve_in_place_with_conj(Conj::No, self.rhs.as_mut(), Par::Seq, MemStack::new(&mut self.mem));
         for (i, v) in x.iter_mut().enumerate() {
             *v = self.rhs[(i, 0)];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `solve_tail` against `solve`, dense (n <= 64) and sparse (a banded n = 80), for a right-hand
+    /// side zero in its first entries.
+    #[test]
+    fn solve_tail_equals_solve() {
+        for n in [12usize, 80] {
+            let order: Vec<(usize, usize)> = (0..n).flat_map(|i| (i.saturating_sub(2)..(i + 3).min(n)).map(move |j| (i, j))).collect();
+            let mut k = SparseKkt::new(n, &order).unwrap();
+            assert_eq!(k.dense.is_some(), n <= 64);
+            k.begin();
+            for &(i, j) in &order {
+                k.add(if i == j { 6.0 + i as f64 * 0.1 } else { -1.0 + 0.05 * (i as f64 - j as f64) });
+            }
+            k.factorize().unwrap();
+            let head = n - 5;
+            let b: Vec<f64> = (0..n).map(|i| if i < head { 0.0 } else { (i as f64).cos() }).collect();
+            let (mut x1, mut x2) = (b.clone(), b.clone());
+            k.solve(&mut x1);
+            k.solve_tail(&mut x2, head);
+            for (a, c) in x1.iter().zip(&x2) {
+                assert!((a - c).abs() <= 1e-14 * a.abs().max(1.0), "n = {n}: {a} vs {c}");
+            }
         }
     }
 }

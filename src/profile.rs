@@ -6,7 +6,6 @@
 //! pattern (`same_pattern`) combine entry by entry.
 
 use faer::Mat;
-use crate::substructure::dot;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProfileMatrix {
@@ -143,12 +142,7 @@ impl ProfileMatrix {
 
     /// xᵀ A y.
     pub fn quad(&self, x: &[f64], y: &[f64]) -> f64 {
-        let mut acc = 0.0;
-        for i in 0..self.n {
-            let (a, b) = self.row_range(i);
-            acc += x[i] * dot(self.row(i), &y[a..b]);
-        }
-        acc
+        simd::quad(self.n, &self.lo, &self.start, &self.val, x, y)
     }
 
     /// The transpose on the same pattern.
@@ -213,7 +207,7 @@ mod simd {
     /// reduced once (a dot per row and term spent more on its reduction and tail than on the products
     /// of a reduced body's 15- or 18-entry rows).
     #[inline(always)]
-    fn mul_add3_imp<const FMA: bool>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
+    fn row_products_imp<const FMA: bool, F: FnMut(usize, f64)>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, emit: &mut F) {
         let reduce = |a: [f64; 4], tail: f64| (a[0] + a[2]) + (a[1] + a[3]) + tail;
         let mut i = 0;
         while i < n {
@@ -242,7 +236,7 @@ mod simd {
                     }
                 }
                 for r in 0..4 {
-                    y[i + r] += c * reduce(acc[r], tail[r]);
+                    emit(i + r, reduce(acc[r], tail[r]));
                 }
                 i += 4;
             } else {
@@ -260,7 +254,7 @@ mod simd {
                         }
                     }
                 }
-                y[i] += c * reduce(acc, tail);
+                emit(i, reduce(acc, tail));
                 i += 1;
             }
         }
@@ -279,8 +273,32 @@ mod simd {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn mul_add3_avx(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
-        mul_add3_imp::<true>(n, lo, start, t, terms, c, y)
+    unsafe fn row_products_avx<F: FnMut(usize, f64)>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, emit: &mut F) {
+        row_products_imp::<true, F>(n, lo, start, t, terms, emit)
+    }
+
+    /// Calls emit(i, Σ_t (A_t x_t)_i) for every row i, over the first `terms` of t, the A_t stored
+    /// on the profile (lo, start).
+    #[inline]
+    fn row_products<F: FnMut(usize, f64)>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, emit: &mut F) {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_fma() {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { row_products_avx(n, lo, start, t, terms, emit) };
+        }
+        row_products_imp::<false, F>(n, lo, start, t, terms, emit)
+    }
+
+    /// y_i += c Σ_t (A_t x_t)_i.
+    pub fn mul_add3(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
+        row_products(n, lo, start, t, terms, &mut |i, v| y[i] += c * v);
+    }
+
+    /// xᵀ A y.
+    pub fn quad(n: usize, lo: &[usize], start: &[usize], a: &[f64], x: &[f64], y: &[f64]) -> f64 {
+        let mut acc = 0.0;
+        row_products(n, lo, start, [(a, y), (a, y), (a, y)], 1, &mut |i, v| acc += x[i] * v);
+        acc
     }
 
     /// v = Σ c_k a_k (+ v unless `first`), element by element.
@@ -291,16 +309,6 @@ mod simd {
             return unsafe { lincomb4_avx(v, c, a, first) };
         }
         lincomb4_imp::<false>(v, c, a, first)
-    }
-
-    /// y_i += c Σ_t (A_t x_t)_i over the first `terms` of t, the A_t stored on the profile (lo, start).
-    pub fn mul_add3(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
-        #[cfg(target_arch = "x86_64")]
-        if avx2_fma() {
-            // SAFETY: as above.
-            return unsafe { mul_add3_avx(n, lo, start, t, terms, c, y) };
-        }
-        mul_add3_imp::<false>(n, lo, start, t, terms, c, y)
     }
 
     #[cfg(test)]
@@ -333,7 +341,7 @@ mod simd {
             let want_lin: Vec<f64> = (0..m).map(|k| 1.0 + c[0] * vals[0][k] + c[1] * vals[1][k] + c[2] * vals[2][k] + c[3] * vals[0][k]).collect();
             let mut runs: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
             let mut y = vec![1.0; n];
-            mul_add3_imp::<false>(n, &lo, &start, t, 3, -2.0, &mut y);
+            row_products_imp::<false, _>(n, &lo, &start, t, 3, &mut |i, v| y[i] += -2.0 * v);
             let mut v = vec![1.0; m];
             lincomb4_imp::<false>(&mut v, c, [&vals[0], &vals[1], &vals[2], &vals[0]], false);
             runs.push((y, v));
@@ -341,7 +349,7 @@ mod simd {
             if avx2_fma() {
                 let mut y = vec![1.0; n];
                 // SAFETY: the CPU has the features.
-                unsafe { mul_add3_avx(n, &lo, &start, t, 3, -2.0, &mut y) };
+                unsafe { row_products_avx(n, &lo, &start, t, 3, &mut |i, v| y[i] += -2.0 * v) };
                 let mut v = vec![1.0; m];
                 unsafe { lincomb4_avx(&mut v, c, [&vals[0], &vals[1], &vals[2], &vals[0]], false) };
                 runs.push((y, v));

@@ -229,9 +229,12 @@ mod simd {
                             }
                         }
                     }
-                    for r in 0..4 {
-                        for (p, q) in rows[r].1.iter().zip(xr) {
-                            tail[r] = madd::<FMA>(*p, *q, tail[r]);
+                    // The last len % 4 columns, column by column for the four rows.
+                    let tl = xr.len();
+                    let mr: [&[f64]; 4] = std::array::from_fn(|r| &rows[r].1[..tl]);
+                    for j in 0..tl {
+                        for r in 0..4 {
+                            tail[r] = madd::<FMA>(mr[r][j], xr[j], tail[r]);
                         }
                     }
                 }

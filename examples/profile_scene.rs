@@ -1,8 +1,8 @@
-//! Runs the Section 5 scene once (for profilers): `profile_scene [reduction] [frame_update_tol]`.
+//! Runs the Section 5 scene once (for profilers): `profile_scene [reduction] [frame_update_tol] [elements]`.
 use flexblade::scene::{Inputs, Reduction, Scene, SceneConfig};
 fn main() {
     let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().unwrap()).collect();
-    let cfg = SceneConfig { reduction: Reduction::from_code(*a.first().unwrap_or(&0.0) as i64).unwrap(), frame_update_tol: *a.get(1).unwrap_or(&0.0), ..SceneConfig::full_fe() };
+    let cfg = SceneConfig { reduction: Reduction::from_code(*a.first().unwrap_or(&0.0) as i64).unwrap(), frame_update_tol: *a.get(1).unwrap_or(&0.0), elements: *a.get(2).unwrap_or(&10.0) as usize, ..SceneConfig::full_fe() };
     let mut s = Scene::new(&cfg).unwrap();
     let t = std::time::Instant::now();
     let (mut it, mut up) = (0, 0);

@@ -39,6 +39,9 @@ pub struct Settings {
     pub hub_inertia: f64,
     /// Keep K̂'s factorization across steps of equal length (`REFACTOR_CONTRACTION`).
     pub reuse_factorization: bool,
+    /// Frame updates of reduced bodies in their own coordinates (`cms::reexpress`) rather than through
+    /// the FE nodes; none picks the cheaper. Both are exact.
+    pub reduced_frame_updates: Option<bool>,
 }
 
 /// A force applied at a fixed material point of one body.
@@ -337,6 +340,8 @@ pub struct System {
     gaps: Vec<f64>,
     /// The frames C and K (`mats`) were last formed in.
     formed_at: Vec<Frame>,
+    /// The frame-update operators of each reduced body (`cms::reexpress`); none for an FE body.
+    reexpress: Vec<Option<crate::cms::reexpress::Reexpression>>,
     fe_work: faer::Mat<f64>,
     fe_out: faer::Mat<f64>,
     red_work: faer::Mat<f64>,
@@ -350,11 +355,23 @@ impl System {
     pub fn new(model: Model, settings: Settings, load_point: PointLoad, stations: Vec<PointLoad>, pulse: Option<SceneLoad>) -> Self {
         let mats = model.bodies.iter().map(BodyMatrices::new).collect();
         let n = model.n_dof() + model.n_constraints();
-        let nf = model.bodies.iter().map(|b| 6 * b.mesh.nodes()).max().unwrap_or(0);
+        // A reduced body's frame update runs in its own coordinates when that is cheaper than going
+        // through the FE nodes (`cms::reexpress`): about 45 n² against 36 n per node, measured
+        // (callgrind, Section 5) 20 k against 14 k instructions per update at 11 nodes and n = 15, 18.
+        let reexpress: Vec<_> = model
+            .bodies
+            .iter()
+            .map(|b| {
+                let node_s3: Vec<f64> = (0..b.mesh.nodes()).map(|j| b.mesh.node_s3(j)).collect();
+                let own = settings.reduced_frame_updates.unwrap_or(b.mesh.nodes() > b.n);
+                b.basis.as_ref().filter(|_| own).map(|basis| crate::cms::reexpress::Reexpression::new(&basis.a, &basis.projector, &node_s3))
+            })
+            .collect();
+        let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| 6 * b.mesh.nodes()).max().unwrap_or(0);
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -785,6 +802,9 @@ impl System {
     ///
     /// The shift moves the joined nodes by O(Δθ u), which `step` closes by a position-only correction.
     fn update_frame(&mut self, k: usize, s: &mut State, rates: FrameRates) {
+        if self.reexpress[k].is_some() {
+            return self.update_reduced_frame(k, s, rates);
+        }
         let b = &self.model.bodies[k];
         let old = s.frames[k];
         let off = self.model.offsets[k];
@@ -862,6 +882,23 @@ impl System {
             }
         }
         self.fe_out = y2;
+        s.frames[k] = new;
+    }
+
+    /// `update_frame` for a reduced body, in its own coordinates: the same maps applied to every FE
+    /// node and projected back by the M-orthogonal projection that keeps the joined nodes exact
+    /// (`Basis::projector`), as constant operators (`cms::reexpress`), so that the cost does not grow
+    /// with the FE mesh.
+    fn update_reduced_frame(&mut self, k: usize, s: &mut State, rates: FrameRates) {
+        let b = &self.model.bodies[k];
+        let old = s.frames[k];
+        let (ma, mb) = (self.motion(k, &b.node_a, 0.0, s), self.motion(k, &b.node_b, b.length, s));
+        let new = old.updated(&ma, &mb, rates);
+        let dtheta = spurrier(&(old.r.transpose() * new.r));
+        let map = old.rates_map(&new);
+        let (off, n) = (self.model.offsets[k], b.n);
+        let re = self.reexpress[k].as_mut().expect("a reduced body");
+        re.apply(&map, &ma.x, &dtheta, &mut s.z[off..off + n], &mut s.zd[off..off + n], &mut s.zdd[off..off + n]);
         s.frames[k] = new;
     }
 

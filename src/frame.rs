@@ -74,19 +74,19 @@ pub struct NodeMotion {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RatesMap {
     /// Q = R'ᵀ R, and the affine maps below with Q, ω̃, α̃ (old frame) and ω̃', α̃' (new) folded in.
-    q: Matrix3<f64>,
+    pub q: Matrix3<f64>,
     /// ẋ' = cv + bx x + Q ẋ.
-    cv: Vector3<f64>,
-    bx: Matrix3<f64>,
+    pub cv: Vector3<f64>,
+    pub bx: Matrix3<f64>,
     /// ẍ' = ca + cx x + cxd ẋ + Q ẍ.
-    ca: Vector3<f64>,
-    cx: Matrix3<f64>,
-    cxd: Matrix3<f64>,
+    pub ca: Vector3<f64>,
+    pub cx: Matrix3<f64>,
+    pub cxd: Matrix3<f64>,
     /// φ̇' = cp + Q φ̇.
-    cp: Vector3<f64>,
+    pub cp: Vector3<f64>,
     /// φ̈' = cpp + pd φ̇ + Q φ̈.
-    cpp: Vector3<f64>,
-    pd: Matrix3<f64>,
+    pub cpp: Vector3<f64>,
+    pub pd: Matrix3<f64>,
 }
 
 impl RatesMap {

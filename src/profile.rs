@@ -133,6 +133,13 @@ impl ProfileMatrix {
         simd::mul_add3(self.n, &self.lo, &self.start, [(&self.val, x), (&self.val, x), (&self.val, x)], 1, c, y);
     }
 
+    /// y += c · (A x + B u) for A, B on this pattern (one pass over the rows).
+    pub fn mul_add2(c: f64, a: (&ProfileMatrix, &[f64]), b: (&ProfileMatrix, &[f64]), y: &mut [f64]) {
+        debug_assert!(a.0.same_pattern(b.0));
+        let m = a.0;
+        simd::mul_add3(m.n, &m.lo, &m.start, [(&a.0.val, a.1), (&b.0.val, b.1), (&b.0.val, b.1)], 2, c, y);
+    }
+
     /// y += c · (A x + B u + C v) for A, B, C on this pattern (one pass over the rows).
     pub fn mul_add3(c: f64, a: (&ProfileMatrix, &[f64]), b: (&ProfileMatrix, &[f64]), d: (&ProfileMatrix, &[f64]), y: &mut [f64]) {
         debug_assert!(a.0.same_pattern(b.0) && a.0.same_pattern(d.0));
@@ -195,9 +202,21 @@ mod simd {
     fn lincomb4_imp<const FMA: bool>(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
         let n = v.len();
         let (a0, a1, a2, a3) = (&a[0][..n], &a[1][..n], &a[2][..n], &a[3][..n]);
-        for i in 0..n {
-            let base = if first { 0.0 } else { v[i] };
-            v[i] = madd::<FMA>(c[3], a3[i], madd::<FMA>(c[2], a2[i], madd::<FMA>(c[1], a1[i], madd::<FMA>(c[0], a0[i], base))));
+        // In four-element chunks so that the compiler keeps them in one vector register each.
+        let (vc, vr) = v.as_chunks_mut::<4>();
+        let ((c0, r0), (c1, r1), (c2, r2), (c3, r3)) = (a0.as_chunks::<4>(), a1.as_chunks::<4>(), a2.as_chunks::<4>(), a3.as_chunks::<4>());
+        let m = vc.len().min(c0.len()).min(c1.len()).min(c2.len()).min(c3.len());
+        let one = |base: f64, x0: f64, x1: f64, x2: f64, x3: f64| madd::<FMA>(c[3], x3, madd::<FMA>(c[2], x2, madd::<FMA>(c[1], x1, madd::<FMA>(c[0], x0, base))));
+        for j in 0..m {
+            let (w, x0, x1, x2, x3) = (&mut vc[j], &c0[j], &c1[j], &c2[j], &c3[j]);
+            for k in 0..4 {
+                let base = if first { 0.0 } else { w[k] };
+                w[k] = one(base, x0[k], x1[k], x2[k], x3[k]);
+            }
+        }
+        for k in 0..vr.len().min(r0.len()).min(r1.len()).min(r2.len()).min(r3.len()) {
+            let base = if first { 0.0 } else { vr[k] };
+            vr[k] = one(base, r0[k], r1[k], r2[k], r3[k]);
         }
     }
 

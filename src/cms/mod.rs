@@ -1,6 +1,8 @@
 //! Component mode synthesis (Section 3): constraint modes plus truncated fixed-interface normal
 //! modes, kept constant over the run, with every matrix and inertia integral projected once.
 
+pub mod reexpress;
+
 use crate::modal;
 use crate::profile::ProfileMatrix;
 use crate::substructure::{Observer, Substructure};

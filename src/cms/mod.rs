@@ -110,6 +110,12 @@ pub struct Basis {
     pub interior: usize,
     /// Why this many modes, for `ModeSelection::Auto`.
     pub auto: Option<AutoReport>,
+    /// The joined nodes' motions this basis cannot reproduce independently of its boundary DOF
+    /// (`joined_conditions`): one entry per such direction, the FE DOF that dominates it (e.g. the
+    /// twist "phi3" of node B of a fixed-free substructure whose kept modes leave torsion out).
+    /// Empty for every fixed-fixed basis and for a fixed-free one whose modes move node B in all
+    /// six directions.
+    pub joined_deficient: Vec<usize>,
 }
 
 /// Boundary DOF of a substructure with `nodes` nodes.
@@ -489,8 +495,9 @@ pub fn basis_in_blade(fe: &Substructure, spec: &ReductionSpec, outermost: bool, 
             a[(ie, nb + c)] = phi[(r, j)];
         }
     }
-    let projector = interface_preserving_projector(&a, &m, &joined_dofs(nodes, outermost))?;
-    Ok(Basis { a, projector, boundary: boundary.clone(), kept: chosen.iter().map(|&j| freqs[j]).collect(), interior: ne, auto })
+    let conditions = joined_conditions(&a, &joined_dofs(nodes, outermost), fe.length);
+    let projector = interface_preserving_projector(&a, &m, &conditions)?;
+    Ok(Basis { a, projector, boundary: boundary.clone(), kept: chosen.iter().map(|&j| freqs[j]).collect(), interior: ne, auto, joined_deficient: conditions.deficient })
 }
 
 /// FE DOF of the nodes a substructure is joined at: the inboard node, and the outboard node unless
@@ -499,23 +506,120 @@ pub fn joined_dofs(nodes: usize, outermost: bool) -> Vec<usize> {
     boundary_dofs(Interface::FixedFixed, nodes, outermost)
 }
 
+/// Relative singular value below which a combination of the joined nodes' motions counts as out of
+/// the basis's reach (`joined_conditions`). On the paper blade the genuine ones are ≥ 0.09 and the
+/// round-off ones (a bending mode's twist, exactly 0 in the uncoupled beam) ≤ 3e-12.
+pub const JOINED_RANK_TOL: f64 = 1e-8;
+
+/// The conditions (A w)_E = y_E that a projection can hold at the joined DOF E: rows C and the
+/// matching combinations S of FE values, C w = S y.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JoinedConditions {
+    /// Condition rows, conditions × reduced DOF.
+    pub c: Mat<f64>,
+    /// The FE values each condition reproduces, conditions × FE DOF.
+    pub s: Mat<f64>,
+    /// One FE DOF per dropped direction: the joined DOF that dominates it.
+    pub deficient: Vec<usize>,
+}
+
+/// The joined-node conditions of `interface_preserving_projector`. Rows of E that are boundary
+/// coordinates (unit rows of A: the inboard node, and the outboard one of a fixed-fixed basis) are
+/// held exactly. The other joined rows (node B of a fixed-free substructure that is not the
+/// outermost, which only the kept modes move relative to node A) are independent only if the
+/// kept modes' values at B, Φ_B, have full rank: with fewer than six suitable modes, or with
+/// `skip_torsion` (no mode twists B, so B's twist is A's), some motions of B cannot be produced,
+/// and asking for them made the KKT system of the projector singular (a pivot of 1e-16 relative:
+/// P A = I failed by 0.9, and a twist of 1e-6 rad at B came back as modal amplitudes of order 1).
+/// Those rows are then replaced by the r combinations Uᵣᵀ W (A w − y)_B = 0 that the modes do
+/// reach (the left singular vectors of W Φ_B with columns normalized, σ > `JOINED_RANK_TOL` σ_max;
+/// W weighs displacements by 1/`length` so that they compare with rotations), which A w = y meets
+/// for every y in span(A); what y asks beyond them is left to the joint closure that follows a
+/// frame update. With full rank the conditions are A_E w = y_E, as before.
+pub fn joined_conditions(a: &Mat<f64>, exact: &[usize], length: f64) -> JoinedConditions {
+    let (nf, nr) = (a.nrows(), a.ncols());
+    let unit_col = |i: usize| -> Option<usize> {
+        let nz: Vec<usize> = (0..nr).filter(|&j| a[(i, j)] != 0.0).collect();
+        (nz.len() == 1 && a[(i, nz[0])] == 1.0).then(|| nz[0])
+    };
+    let coordinate: Vec<(usize, usize)> = exact.iter().filter_map(|&i| unit_col(i).map(|c| (i, c))).collect();
+    let other: Vec<usize> = exact.iter().copied().filter(|&i| unit_col(i).is_none()).collect();
+    let all = || JoinedConditions {
+        c: Mat::from_fn(exact.len(), nr, |i, j| a[(exact[i], j)]),
+        s: Mat::from_fn(exact.len(), nf, |i, j| if exact[i] == j { 1.0 } else { 0.0 }),
+        deficient: Vec::new(),
+    };
+    if other.is_empty() {
+        return all();
+    }
+    let fixed: Vec<usize> = coordinate.iter().map(|&(_, c)| c).collect();
+    let free: Vec<usize> = (0..nr).filter(|j| !fixed.contains(j)).collect();
+    let weight = |i: usize| if i % 6 < 3 { 1.0 / length } else { 1.0 };
+    let mut g = Mat::from_fn(other.len(), free.len(), |r, c| weight(other[r]) * a[(other[r], free[c])]);
+    for j in 0..g.ncols() {
+        let norm = g.col(j).norm_l2();
+        if norm > 0.0 {
+            for i in 0..g.nrows() {
+                g[(i, j)] /= norm;
+            }
+        }
+    }
+    let (no, nfree) = (other.len(), free.len());
+    let (rank, u) = if nfree == 0 {
+        // No free column reaches the other rows: they follow the boundary coordinates entirely.
+        (0, Mat::<f64>::identity(no, no))
+    } else {
+        let svd = g.svd().expect("SVD of the joined rows");
+        let sv = svd.S();
+        let smax = (0..no.min(nfree)).map(|i| sv[i].abs()).fold(0.0, f64::max);
+        let rank = (0..no.min(nfree)).filter(|&i| sv[i].abs() > JOINED_RANK_TOL * smax).count();
+        (rank, svd.U().to_owned())
+    };
+    if rank == no {
+        return all();
+    }
+    let nc = coordinate.len() + rank;
+    let mut c = Mat::<f64>::zeros(nc, nr);
+    let mut s = Mat::<f64>::zeros(nc, nf);
+    for (k, &(i, col)) in coordinate.iter().enumerate() {
+        c[(k, col)] = 1.0;
+        s[(k, i)] = 1.0;
+    }
+    for q in 0..rank {
+        let k = coordinate.len() + q;
+        for (r, &i) in other.iter().enumerate() {
+            let wu = u[(r, q)] * weight(i);
+            for j in 0..nr {
+                c[(k, j)] += wu * a[(i, j)];
+            }
+            s[(k, i)] += wu;
+        }
+    }
+    // Each dropped direction (a left singular vector beyond the rank) named by its largest component.
+    let deficient = (rank..no)
+        .map(|q| other[(0..no).fold(0, |best, r| if u[(r, q)].abs() > u[(best, q)].abs() { r } else { best })])
+        .collect();
+    JoinedConditions { c, s, deficient }
+}
+
 /// The projection back from FE values, w = P y: the M-orthogonal projection onto span(A) among the
-/// w that reproduce y exactly at the `exact` DOF, i.e. min (y − A w)ᵀ M (y − A w) subject to
-/// (A w)_E = y_E. Exact for y in span(A). Keeping the joined nodes exact matters: a frame update
-/// re-expresses the state every step, and a projection that moved the joined nodes would open the
-/// constraints each time and let the multipliers ring.
-pub fn interface_preserving_projector(a: &Mat<f64>, m: &Mat<f64>, exact: &[usize]) -> Result<Mat<f64>, String> {
-    let (nf, nr, ne) = (a.nrows(), a.ncols(), exact.len());
+/// w that meet the joined-node conditions C w = S y (`joined_conditions`: (A w)_E = y_E exactly,
+/// when the basis can move the joined nodes independently), i.e. min (y − A w)ᵀ M (y − A w)
+/// subject to C w = S y. Exact for y in span(A). Keeping the joined nodes exact matters: a frame
+/// update re-expresses the state every step, and a projection that moved the joined nodes would open
+/// the constraints each time and let the multipliers ring.
+pub fn interface_preserving_projector(a: &Mat<f64>, m: &Mat<f64>, joined: &JoinedConditions) -> Result<Mat<f64>, String> {
+    let (nf, nr, ne) = (a.nrows(), a.ncols(), joined.c.nrows());
     let mr = a.transpose() * m * a;
-    // KKT system [m  A_Eᵀ; A_E  0] [w; μ] = [Aᵀ M; S_E] y, solved for every unit y at once.
+    // KKT system [m  Cᵀ; C  0] [w; μ] = [Aᵀ M; S] y, solved for every unit y at once.
     let kkt = Mat::from_fn(nr + ne, nr + ne, |i, j| match (i < nr, j < nr) {
         (true, true) => mr[(i, j)],
-        (true, false) => a[(exact[j - nr], i)],
-        (false, true) => a[(exact[i - nr], j)],
+        (true, false) => joined.c[(j - nr, i)],
+        (false, true) => joined.c[(i - nr, j)],
         (false, false) => 0.0,
     });
     let atm = a.transpose() * m;
-    let rhs = Mat::from_fn(nr + ne, nf, |i, j| if i < nr { atm[(i, j)] } else if exact[i - nr] == j { 1.0 } else { 0.0 });
+    let rhs = Mat::from_fn(nr + ne, nf, |i, j| if i < nr { atm[(i, j)] } else { joined.s[(i - nr, j)] });
     let sol = kkt.full_piv_lu().solve(&rhs);
     if sol.col_iter().any(|c| c.iter().any(|v| !v.is_finite())) {
         return Err("the reduction basis cannot reproduce the joined nodes' motion".into());

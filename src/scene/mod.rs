@@ -115,6 +115,22 @@ impl Scene {
                 basis.interior,
                 basis.kept.iter().map(|w| (w * 1000.0).round() / 1000.0).collect::<Vec<_>>()
             ));
+            if !basis.joined_deficient.is_empty() {
+                // `cms::joined_conditions`: e.g. fixed-free with skip_torsion_modes (no kept mode
+                // twists node B) or with fewer than six modes.
+                const DOF: [&str; 6] = ["u1", "u2", "u3", "phi1", "phi2", "phi3"];
+                let names: Vec<&str> = basis.joined_deficient.iter().map(|&i| DOF[i % 6]).collect();
+                let torsion = cfg.skip_torsion_modes && names.contains(&"phi3");
+                messages.push(format!(
+                    "substructure {}: its {} kept mode(s) cannot move the outboard node relative to the inboard one in {} direction(s) (mostly {}){}; a frame update reproduces that node in the other {} and the joint closure takes up the rest",
+                    k + 1,
+                    basis.kept.len(),
+                    names.len(),
+                    names.join(", "),
+                    if torsion { ": skip_torsion_modes leaves no mode that twists it, so the substructure is rigid in torsion" } else { "" },
+                    6 - names.len()
+                ));
+            }
             if let Some(r) = &basis.auto {
                 let target = cfg.tolerance / n_reduced as f64;
                 messages.push(format!(

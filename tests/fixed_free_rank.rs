@@ -174,3 +174,16 @@ fn section5_fixed_free_without_torsion_modes_runs_and_agrees() {
         assert!(r < 1e-6 * 44.8, "{name}: constraint residual {r:.3e} m");
     }
 }
+
+#[test]
+fn the_scene_warns_of_a_substructure_rigid_in_torsion() {
+    let messages = |modes: &str, skip: bool| Scene::new(&SceneConfig { reduction: Reduction::FixedFree, modes: modes.into(), skip_torsion_modes: skip, ..SceneConfig::default() }).unwrap().take_messages();
+    let m = messages("20,7", true);
+    assert!(m.iter().any(|l| l.starts_with("warning: substructure 1:") && l.contains("rigid in torsion")), "{m:#?}");
+    // Torsion kept, 3 modes: B's reach is logged, without a warning.
+    let m = messages("3,7", false);
+    assert!(m.iter().any(|l| l.starts_with("substructure 1:") && l.contains("in 3 direction(s)")), "{m:#?}");
+    assert!(!m.iter().any(|l| l.starts_with("warning")), "{m:#?}");
+    // The paper's 9 + 12: B moves freely, nothing to report.
+    assert!(!messages("", false).iter().any(|l| l.contains("cannot move")));
+}

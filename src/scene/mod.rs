@@ -122,12 +122,13 @@ impl Scene {
                 let names: Vec<&str> = basis.joined_deficient.iter().map(|&i| DOF[i % 6]).collect();
                 let torsion = cfg.skip_torsion_modes && names.contains(&"phi3");
                 messages.push(format!(
-                    "substructure {}: its {} kept mode(s) cannot move the outboard node relative to the inboard one in {} direction(s) (mostly {}){}; a frame update reproduces that node in the other {} and the joint closure takes up the rest",
+                    "{}substructure {}: its {} kept mode(s) cannot move the outboard node relative to the inboard one in {} direction(s) (mostly {}){}; a frame update reproduces that node in the other {} and the joint closure takes up the rest",
+                    if torsion { "warning: " } else { "" },
                     k + 1,
                     basis.kept.len(),
                     names.len(),
                     names.join(", "),
-                    if torsion { ": skip_torsion_modes leaves no mode that twists it, so the substructure is rigid in torsion" } else { "" },
+                    if torsion { ": skip_torsion_modes leaves no mode that twists it, so this fixed-free substructure is rigid in torsion (modes = auto does not estimate that error; a fixed-fixed one keeps the linear twist of its constraint modes)" } else { "" },
                     6 - names.len()
                 ));
             }

@@ -59,10 +59,19 @@ class _Router:
 
 
 _ROUTER = _Router()
+_CALLBACKS = []
 
 
 def _callbacks():
-    return logger_callbacks(_ROUTER)
+    """The process's one set of callbacks, created once and never freed. fmpy's native logger proxy
+    keeps the logger registered last in a process-wide pointer and calls it for every instance: with a
+    set per case, a case that finished freed the logger that the proxy still called for the cases
+    running beside it in other threads, and the worker process died of a segmentation fault (about one
+    batch in ten with two threads per worker)."""
+    with _LOCK:
+        if not _CALLBACKS:
+            _CALLBACKS.append(logger_callbacks(_ROUTER))
+        return _CALLBACKS[0]
 
 
 def _message(log, exc):

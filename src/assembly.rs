@@ -184,7 +184,7 @@ impl Model {
     }
 
     /// Fixed-frame position x̄_c + R (s + u) of a boundary node (Eq. 2).
-    fn node_position(&self, e: End, _frames: &[Frame], ends: &Ends) -> Vector3<f64> {
+    fn node_position(&self, e: End, ends: &Ends) -> Vector3<f64> {
         ends.x[Ends::idx(e)]
     }
 
@@ -229,10 +229,10 @@ impl Model {
         match &self.rows[i] {
             Row::Position { a, b, k } => {
                 let ra = frames[a.body].r;
-                let mut d = self.node_position(*a, frames, ends);
+                let mut d = self.node_position(*a, ends);
                 let gb = match b {
                     Some(b) => {
-                        d -= self.node_position(*b, frames, ends);
+                        d -= self.node_position(*b, ends);
                         // Row k of Rₐᵀ R_b.
                         let (rk, rb) = (ra.column(*k), &frames[b.body].r);
                         (Some(*b), [-rk.dot(&rb.column(0)), -rk.dot(&rb.column(1)), -rk.dot(&rb.column(2)), 0.0, 0.0, 0.0])
@@ -243,7 +243,7 @@ impl Model {
             }
             Row::RootOnHub { a, k, arm, spinning: true } => {
                 let at = hub.x + hub.spin_vector() * *arm;
-                let value = frames[a.body].r.column(*k).dot(&(self.node_position(*a, frames, ends) - at));
+                let value = frames[a.body].r.column(*k).dot(&(self.node_position(*a, ends) - at));
                 RowEval { value, grads: [(Some(*a), unit(*k)), (None, [0.0; 6])] }
             }
             Row::RootOnHub { a, k, arm, spinning: false } => {
@@ -251,7 +251,7 @@ impl Model {
                 // is arm ([n*]×)_k.
                 let (n, _) = self.node_vector(*a, &Vector3::z(), frames, ends);
                 let ra = frames[a.body].r;
-                let value = ra.column(*k).dot(&(self.node_position(*a, frames, ends) - hub.x)) - arm * n[*k];
+                let value = ra.column(*k).dot(&(self.node_position(*a, ends) - hub.x)) - arm * n[*k];
                 let cross = nalgebra::Matrix3::new(0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0);
                 let mut ga = unit(*k);
                 for c in 0..3 {

@@ -75,27 +75,25 @@ pub struct NodeMotion {
 pub struct RatesMap {
     /// Q = R'ᵀ R, and the affine maps below with Q, ω̃, α̃ (old frame) and ω̃', α̃' (new) folded in.
     pub q: Matrix3<f64>,
-    /// ẋ' = cv + bx x + Q ẋ.
+    /// ẋ' = cv + bx x + Q ẋ, with bx = Q ω̃ − ω̃' Q.
     pub cv: Vector3<f64>,
     pub bx: Matrix3<f64>,
-    /// ẍ' = ca + cx x + cxd ẋ + Q ẍ.
+    /// ẍ' = ca + cx x + 2 bx ẋ + Q ẍ.
     pub ca: Vector3<f64>,
     pub cx: Matrix3<f64>,
-    pub cxd: Matrix3<f64>,
     /// φ̇' = cp + Q φ̇.
     pub cp: Vector3<f64>,
-    /// φ̈' = cpp + pd φ̇ + Q φ̈.
+    /// φ̈' = cpp + bx φ̇ + Q φ̈.
     pub cpp: Vector3<f64>,
-    pub pd: Matrix3<f64>,
 }
 
 impl RatesMap {
     /// (ẋ', ẍ', φ̇', φ̈') in the new frame of a point with relative motion m in the old one.
     pub fn apply(&self, m: &NodeMotion) -> [Vector3<f64>; 4] {
         let xd2 = self.cv + self.bx * m.x + self.q * m.xd;
-        let xdd2 = self.ca + self.cx * m.x + self.cxd * m.xd + self.q * m.xdd;
+        let xdd2 = self.ca + self.cx * m.x + 2.0 * (self.bx * m.xd) + self.q * m.xdd;
         let phid2 = self.cp + self.q * m.phid;
-        let phidd2 = self.cpp + self.pd * m.phid + self.q * m.phidd;
+        let phidd2 = self.cpp + self.bx * m.phid + self.q * m.phidd;
         [xd2, xdd2, phid2, phidd2]
     }
 }
@@ -196,7 +194,8 @@ impl Frame {
         //   ẋ' = dv + Q ω̃ x + Q ẋ − ω̃' x',
         //   ẍ' = da + Q (α̃ + ω̃ ω̃) x + 2 Q ω̃ ẋ + Q ẍ − (α̃' + ω̃' ω̃') x' − 2 ω̃' ẋ',
         //   φ̇' = Q (ω + φ̇) − ω',  φ̈' = Q (α + ω × φ̇ + φ̈) − α' − ω' × φ̇',
-        // each collected into a constant, a part linear in x (or φ̇) and the rest.
+        // each collected into a constant, a part linear in x (or φ̇) and the rest; ẋ, φ̇ enter ẍ', φ̈'
+        // through the same Q ω̃ − ω̃' Q as x enters ẋ'.
         let rt = new.r.transpose();
         let q = rt * self.r;
         let (w, al) = (skew(&self.omega), skew(&self.alpha));
@@ -212,10 +211,8 @@ impl Frame {
             bx,
             ca: da - an * d0 - 2.0 * (wn * cv),
             cx: qa - an * q - 2.0 * (wn * bx),
-            cxd: 2.0 * (qw - wn * q),
             cp,
             cpp: q * self.alpha - new.alpha - new.omega.cross(&cp),
-            pd: q * w - wn * q,
         }
     }
 

@@ -100,7 +100,8 @@ impl Reexpression {
         lincomb(m_wz, &[(&map.bx, &self.g_t)]);
         lincomb(m_ww, &[(&map.q, &self.g_tr)]);
         lincomb(m_az, &[(&map.cx, &self.g_t)]);
-        lincomb(m_aw, &[(&map.cxd, &self.g_t), (&map.pd, &self.g_r)]);
+        let cxd = 2.0 * map.bx;
+        lincomb(m_aw, &[(&cxd, &self.g_t), (&map.bx, &self.g_r)]);
         let n = z.len();
         let old = &mut self.old;
         old.clear();

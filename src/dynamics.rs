@@ -8,7 +8,6 @@ use crate::newmark::Newmark;
 use crate::substructure::{Observer, dot};
 use crate::linsolve::SparseKkt;
 use crate::loads::SceneLoad;
-use faer::reborrow::*;
 use nalgebra::Vector3;
 
 /// Integration and iteration settings.
@@ -342,9 +341,11 @@ pub struct System {
     formed_at: Vec<Frame>,
     /// The frame-update operators of each reduced body (`cms::reexpress`); none for an FE body.
     reexpress: Vec<Option<crate::cms::reexpress::Reexpression>>,
-    fe_work: faer::Mat<f64>,
-    fe_out: faer::Mat<f64>,
-    red_work: faer::Mat<f64>,
+    /// Work storage of `update_frame`: FE nodal (z, ż, z̈) and their re-expression (column-major,
+    /// 6 × nodes rows, 3 columns), and a reduced body's three columns.
+    fe_work: Vec<f64>,
+    fe_out: Vec<f64>,
+    red_work: Vec<f64>,
     /// Scale of the constraint border of K̂.
     cscale: f64,
     /// The root node's rotation rows by coordinate of body 0, (j, ∂φ/∂z_j), when there is a hub inertia.
@@ -369,7 +370,7 @@ impl System {
             .collect();
         let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| 6 * b.mesh.nodes()).max().unwrap_or(0);
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
-        let (fe_work, fe_out, red_work) = (faer::Mat::zeros(nf, 3), faer::Mat::zeros(nf, 3), faer::Mat::zeros(nr, 3));
+        let (fe_work, fe_out, red_work) = (vec![0.0; 3 * nf], vec![0.0; 3 * nf], vec![0.0; 3 * nr]);
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
         let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
@@ -807,81 +808,74 @@ impl System {
         }
         let b = &self.model.bodies[k];
         let old = s.frames[k];
-        let off = self.model.offsets[k];
+        let (off, n) = (self.model.offsets[k], b.n);
         let nodes = b.mesh.nodes();
         let nf = 6 * nodes;
-        let (mut y, mut y2) = (self.fe_work.as_mut().subcols_mut(0, 3).subrows_mut(0, nf), std::mem::replace(&mut self.fe_out, faer::Mat::new()));
-        // FE nodal values of (z, ż, z̈), one column each (y = A w for a reduced body).
-        {
-            let cols = [&s.z[off..off + b.n], &s.zd[off..off + b.n], &s.zdd[off..off + b.n]];
-            match &b.basis {
-                Some(basis) => {
-                    let mut w = self.red_work.as_mut().subrows_mut(0, b.n);
-                    for (c, x) in cols.iter().enumerate() {
-                        for (i, v) in x.iter().enumerate() {
-                            w[(i, c)] = *v;
-                        }
-                    }
-                    faer::linalg::matmul::matmul(y.rb_mut(), faer::Accum::Replace, basis.a.as_ref(), w.rb(), 1.0, faer::Par::Seq);
+        // FE nodal values of (z, ż, z̈), one column each: y = A w for a reduced body (column-major
+        // nf × 3 in `fe_work`), the body's own coordinates for an FE body.
+        let (fe_work, fe_out) = (&mut self.fe_work[..3 * nf], &mut self.fe_out[..3 * nf]);
+        let y: [&[f64]; 3] = match &b.basis {
+            Some(basis) => {
+                let w = &mut self.red_work[..3 * n];
+                for (c, x) in [&s.z, &s.zd, &s.zdd].into_iter().enumerate() {
+                    w[c * n..(c + 1) * n].copy_from_slice(&x[off..off + n]);
                 }
-                None => {
-                    for (c, x) in cols.iter().enumerate() {
-                        for (i, v) in x.iter().enumerate() {
-                            y[(i, c)] = *v;
-                        }
-                    }
-                }
+                let w = faer::MatRef::from_column_major_slice(w, n, 3);
+                let yv = faer::MatMut::from_column_major_slice_mut(fe_work, nf, 3);
+                faer::linalg::matmul::matmul(yv, faer::Accum::Replace, basis.a.as_ref(), w, 1.0, faer::Par::Seq);
+                let (c0, rest) = fe_work.split_at(nf);
+                let (c1, c2) = rest.split_at(nf);
+                [c0, c1, c2]
             }
-        }
-        let y = y.rb();
-        let node = |j: usize, s3: f64| {
-            let v3 = |c: usize, o: usize| Vector3::new(y[(6 * j + o, c)], y[(6 * j + o + 1, c)], y[(6 * j + o + 2, c)]);
-            NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(0, 0), xd: v3(1, 0), xdd: v3(2, 0), phi: v3(0, 3), phid: v3(1, 3), phidd: v3(2, 3) }
+            None => [&s.z[off..off + n], &s.zd[off..off + n], &s.zdd[off..off + n]],
         };
-        let new = old.updated(&node(0, 0.0), &node(nodes - 1, b.length), rates);
+        let v3 = |c: &[f64], i: usize| Vector3::new(c[i], c[i + 1], c[i + 2]);
+        let node = |j: usize, s3: f64| {
+            let i = 6 * j;
+            NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(y[0], i), xd: v3(y[1], i), xdd: v3(y[2], i), phi: v3(y[0], i + 3), phid: v3(y[1], i + 3), phidd: v3(y[2], i + 3) }
+        };
+        let na = node(0, 0.0);
+        let new = old.updated(&na, &node(nodes - 1, b.length), rates);
         let dtheta = spurrier(&(old.r.transpose() * new.r));
-        let shift = node(0, 0.0).x;
+        let shift = na.x;
         let map = old.rates_map(&new);
-        let mut y2v = y2.as_mut().subrows_mut(0, nf);
-        for j in 0..nodes {
-            let s3 = b.mesh.node_s3(j);
-            let m = node(j, s3);
-            let [xd2, xdd2, phid2, phidd2] = map.apply(&m);
-            let sv = Vector3::new(0.0, 0.0, s3);
-            let u = m.x - sv - shift - dtheta.cross(&sv);
-            let phi = m.phi - dtheta;
-            for c in 0..3 {
-                y2v[(6 * j + c, 0)] = u[c];
-                y2v[(6 * j + c, 1)] = xd2[c];
-                y2v[(6 * j + c, 2)] = xdd2[c];
-                y2v[(6 * j + 3 + c, 0)] = phi[c];
-                y2v[(6 * j + 3 + c, 1)] = phid2[c];
-                y2v[(6 * j + 3 + c, 2)] = phidd2[c];
+        {
+            let (o0, rest) = fe_out.split_at_mut(nf);
+            let (o1, o2) = rest.split_at_mut(nf);
+            let put = |o: &mut [f64], i: usize, v: Vector3<f64>| o[i..i + 3].copy_from_slice(v.as_slice());
+            for j in 0..nodes {
+                let (i, s3) = (6 * j, b.mesh.node_s3(j));
+                let (u, ud, udd) = (v3(y[0], i), v3(y[1], i), v3(y[2], i));
+                let (phid, phidd) = (v3(y[1], i + 3), v3(y[2], i + 3));
+                // `RatesMap::apply` at the node, x = s + u with s = s3 e3; and u' = u − shift − Δθ × s,
+                // φ' = φ − Δθ.
+                let x = Vector3::new(u[0], u[1], u[2] + s3);
+                put(o0, i, Vector3::new(u[0] - shift[0] - dtheta[1] * s3, u[1] - shift[1] + dtheta[0] * s3, u[2] - shift[2]));
+                put(o1, i, map.cv + map.bx * x + map.q * ud);
+                put(o2, i, map.ca + map.cx * x + 2.0 * (map.bx * ud) + map.q * udd);
+                put(o0, i + 3, v3(y[0], i + 3) - dtheta);
+                put(o1, i + 3, map.cp + map.q * phid);
+                put(o2, i + 3, map.cpp + map.bx * phid + map.q * phidd);
             }
         }
         // Back to the body's coordinates; for a reduced body the M-orthogonal projection that keeps the
         // joined nodes exact (exact for a complete basis).
-        let y2r = y2v.rb();
-        let outs = [&mut s.z[off..off + b.n], &mut s.zd[off..off + b.n], &mut s.zdd[off..off + b.n]];
+        let outs = [&mut s.z[off..off + n], &mut s.zd[off..off + n], &mut s.zdd[off..off + n]];
         match &b.basis {
             Some(basis) => {
-                let mut w = self.red_work.as_mut().subrows_mut(0, b.n);
-                faer::linalg::matmul::matmul(w.rb_mut(), faer::Accum::Replace, basis.projector.as_ref(), y2r, 1.0, faer::Par::Seq);
+                let w = &mut self.red_work[..3 * n];
+                let y2 = faer::MatRef::from_column_major_slice(fe_out, nf, 3);
+                faer::linalg::matmul::matmul(faer::MatMut::from_column_major_slice_mut(w, n, 3), faer::Accum::Replace, basis.projector.as_ref(), y2, 1.0, faer::Par::Seq);
                 for (c, x) in outs.into_iter().enumerate() {
-                    for (i, v) in x.iter_mut().enumerate() {
-                        *v = w[(i, c)];
-                    }
+                    x.copy_from_slice(&w[c * n..(c + 1) * n]);
                 }
             }
             None => {
                 for (c, x) in outs.into_iter().enumerate() {
-                    for (i, v) in x.iter_mut().enumerate() {
-                        *v = y2r[(i, c)];
-                    }
+                    x.copy_from_slice(&fe_out[c * nf..(c + 1) * nf]);
                 }
             }
         }
-        self.fe_out = y2;
         s.frames[k] = new;
     }
 

@@ -2,6 +2,7 @@
 agreement of the XML with the binary, and the documentation."""
 
 import re
+import struct
 import zipfile
 
 import pytest
@@ -95,6 +96,26 @@ def test_archive_layout(fmu_path):
                      "documentation/index.html"]:
         assert required in names
     assert not any("\\" in n for n in names)
+
+
+def elf_section_names(data):
+    """Section names of a 64-bit little-endian ELF image, from its section header table."""
+    assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1, "not a 64-bit little-endian ELF file"
+    shoff, = struct.unpack_from("<Q", data, 0x28)
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
+    headers = [struct.unpack_from("<IIQQQQIIQQ", data, shoff + i * shentsize) for i in range(shnum)]
+    strtab = headers[shstrndx]
+    names = data[strtab[4]:strtab[4] + strtab[5]]
+    return [names[h[0]:names.index(b"\0", h[0])].decode() for h in headers]
+
+
+def test_packed_library_has_no_debug_information(fmu_path):
+    # fmpy's simulate_fmu extracts the archive on every call; with the release profile's line tables
+    # the library was 18 MB and its extraction took half the call for the Section 5 scene.
+    data = zipfile.ZipFile(fmu_path).read("binaries/linux64/flexblade.so")
+    names = elf_section_names(data)
+    assert ".text" in names and ".dynsym" in names, names
+    assert not [n for n in names if n.startswith(".debug")], names
 
 
 def test_public_names_causalities_types_and_units(md):

@@ -62,8 +62,30 @@ fn build(skip_cargo: bool) -> Result<PathBuf, String> {
     }
     let so = target_dir().join("release").join("libflexblade.so");
     let out = target_dir().join("fmu").join(format!("{}.fmu", flexblade::fmi2::MODEL_IDENTIFIER));
-    write_fmu(&out, &so, &workspace_root().join("resources"))?;
+    std::fs::create_dir_all(out.parent().expect("has a parent")).map_err(|e| e.to_string())?;
+    let packed = without_debug_info(&so, &target_dir().join("fmu").join("libflexblade.so"));
+    write_fmu(&out, &packed, &workspace_root().join("resources"))?;
     Ok(out)
+}
+
+/// A copy of the library without its debug information, for the archive; the library itself when
+/// `strip` is missing or fails (with a warning).
+///
+/// The release profile keeps line tables for profiling (`debug = 1`), which made the library 18 MB
+/// against 4.5 MB, and every `fmpy.simulate_fmu` call extracts the archive first: 72 ms of its
+/// 131-147 ms for the 30 s Section 5 scene went to unpacking them.
+fn without_debug_info(so: &std::path::Path, copy: &std::path::Path) -> PathBuf {
+    let done = std::fs::copy(so, copy).map_err(|e| e.to_string()).and_then(|_| {
+        let status = Command::new("strip").arg("--strip-debug").arg(copy).status().map_err(|e| format!("cannot run strip: {e}"))?;
+        if status.success() { Ok(()) } else { Err(format!("strip --strip-debug failed ({status})")) }
+    });
+    match done {
+        Ok(()) => copy.to_path_buf(),
+        Err(e) => {
+            eprintln!("fmu-build: warning: {e}; the FMU carries the library's debug information");
+            so.to_path_buf()
+        }
+    }
 }
 
 fn main() -> ExitCode {

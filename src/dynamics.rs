@@ -1045,9 +1045,12 @@ impl System {
             };
             s.residual = residual;
             // Frame updates (Section 4): every step by default, else when a gap exceeds the tolerance.
+            // The first round of an update every step updates whatever the gaps, and the round after
+            // it measures them again (and reports those).
             let mut gaps = std::mem::take(&mut self.gaps);
             gaps.clear();
-            gaps.extend((0..self.model.bodies.len()).map(|k| self.gap(k, &s.z)));
+            let measure = !(self.settings.update_frames && self.settings.frame_update_tol == 0.0 && !updated_once);
+            gaps.extend((0..self.model.bodies.len()).map(|k| if measure { self.gap(k, &s.z) } else { 0.0 }));
             s.gap = gaps.iter().copied().fold(0.0, f64::max);
             self.gaps = gaps;
             if !self.settings.update_frames {

@@ -226,6 +226,17 @@ impl Model {
 
     /// `eval_row` with the boundary nodes read already (`fill_ends`).
     pub fn eval_row_at(&self, i: usize, frames: &[Frame], ends: &Ends, hub: &HubPose) -> RowEval {
+        self.eval_row_imp::<true>(i, frames, ends, hub)
+    }
+
+    /// The value alone of `eval_row_at` (the constraint checks and the joint closing need no B).
+    pub fn row_value_at(&self, i: usize, frames: &[Frame], ends: &Ends, hub: &HubPose) -> f64 {
+        self.eval_row_imp::<false>(i, frames, ends, hub).value
+    }
+
+    /// `eval_row_at`; without `GRADS` the gradients are left zero.
+    #[inline(always)]
+    fn eval_row_imp<const GRADS: bool>(&self, i: usize, frames: &[Frame], ends: &Ends, hub: &HubPose) -> RowEval {
         match &self.rows[i] {
             Row::Position { a, b, k } => {
                 let ra = frames[a.body].r;
@@ -235,7 +246,7 @@ impl Model {
                         d -= self.node_position(*b, ends);
                         // Row k of Rₐᵀ R_b.
                         let (rk, rb) = (ra.column(*k), &frames[b.body].r);
-                        (Some(*b), [-rk.dot(&rb.column(0)), -rk.dot(&rb.column(1)), -rk.dot(&rb.column(2)), 0.0, 0.0, 0.0])
+                        (Some(*b), if GRADS { [-rk.dot(&rb.column(0)), -rk.dot(&rb.column(1)), -rk.dot(&rb.column(2)), 0.0, 0.0, 0.0] } else { [0.0; 6] })
                     }
                     None => (None, [0.0; 6]),
                 };
@@ -252,10 +263,12 @@ impl Model {
                 let (n, _) = self.node_vector(*a, &Vector3::z(), frames, ends);
                 let ra = frames[a.body].r;
                 let value = ra.column(*k).dot(&(self.node_position(*a, ends) - hub.x)) - arm * n[*k];
-                let cross = nalgebra::Matrix3::new(0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0);
                 let mut ga = unit(*k);
-                for c in 0..3 {
-                    ga[3 + c] = arm * cross[(*k, c)];
+                if GRADS {
+                    let cross = nalgebra::Matrix3::new(0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0);
+                    for c in 0..3 {
+                        ga[3 + c] = arm * cross[(*k, c)];
+                    }
                 }
                 RowEval { value, grads: [(Some(*a), ga), (None, [0.0; 6])] }
             }
@@ -265,6 +278,9 @@ impl Model {
                 let na = &self.root_vector(na, b, hub.pitch);
                 let (na_star, va) = self.node_vector(*a, na, frames, ends);
                 let m = self.partner_vector(b, frames, ends, hub);
+                if !GRADS {
+                    return RowEval { value: va.dot(&m), grads: [(Some(*a), [0.0; 6]), (None, [0.0; 6])] };
+                }
                 let ca = na_star.cross(&(frames[a.body].r.transpose() * m));
                 let ga = [0.0, 0.0, 0.0, ca[0], ca[1], ca[2]];
                 let gb = match b {

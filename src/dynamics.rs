@@ -627,7 +627,7 @@ impl System {
         self.model.fill_ends(&s.z, &s.frames, &mut self.ends);
         self.phi_before.resize(self.model.n_constraints(), 0.0);
         for i in 0..self.model.n_constraints() {
-            self.phi_before[i] = self.model.eval_row_at(i, &s.frames, &self.ends, &hub).value;
+            self.phi_before[i] = self.model.row_value_at(i, &s.frames, &self.ends, &hub);
         }
     }
 
@@ -712,9 +712,9 @@ impl System {
         let mut phi: f64 = 0.0;
         self.rhs[..nd].iter_mut().for_each(|v| *v = 0.0);
         for i in 0..self.model.n_constraints() {
-            let e = self.model.eval_row_at(i, &s.frames, &self.ends, &hub);
+            let value = self.model.row_value_at(i, &s.frames, &self.ends, &hub);
             let scale = if self.model.rows[i].is_position() { 1.0 } else { self.settings.length };
-            let v = if relative { e.value - self.phi_before[i] } else { e.value };
+            let v = if relative { value - self.phi_before[i] } else { value };
             phi = phi.max(v.abs() * scale);
             self.rhs[nd + i] = -self.cscale * v;
         }

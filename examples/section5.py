@@ -1,6 +1,8 @@
 """Runs the Section 5 scene of Holm-Jorgensen & Nielsen through the flexblade FMU with fmpy and writes
 out/section5.csv plus PNG plots like the paper's Figs. 7-9: the frame angular velocities (Fig. 7), the
-tip position along x1 (Fig. 8) and the root force (Fig. 9).
+tip position along x1 (Fig. 8) and the root force (Fig. 9); then, for the FE model and the two 33-DOF
+reduced models, Fig. 7 in full (theta, omega and alpha of both frames, fig7_frames_<model>.png) and
+Figs. 8-9 with their normalized ratios.
 
     .venv/bin/python examples/section5.py [--fmu target/fmu/flexblade.fmu] [--out out] [--stop 30]
                                           [--set name=value ...]
@@ -91,6 +93,33 @@ def main():
         compare_models(args.fmu, out, args.stop)
 
 
+FRAME_OUTPUTS = [f"frame{k}.{q}{c}" for k in (1, 2) for q in ("theta", "omega", "alpha") for c in (1, 2, 3)]
+FIG7_FILES = {0: "fe", 1: "fixed_fixed", 2: "fixed_free"}
+
+
+def frames_figure(r, label, path):
+    """The paper's Fig. 7 for one model: the moving-frame components of the parameter vector theta
+    (Spurrier), the angular velocity omega and the angular acceleration alpha of both frames; rows are
+    the first, second and third components, with the paper's legend (--) substructure 1, (-) 2."""
+    t = r["time"]
+    fig, axes = plt.subplots(3, 3, figsize=(12, 8), sharex=True)
+    quantities = [("theta", "theta [rad]"), ("omega", "omega [rad/s]"), ("alpha", "alpha [rad/s$^2$]")]
+    for c in (1, 2, 3):
+        for col, (q, unit) in enumerate(quantities):
+            ax = axes[c - 1, col]
+            ax.plot(t, r[f"frame1.{q}{c}"], "--", lw=1.0, label="Substructure 1")
+            ax.plot(t, r[f"frame2.{q}{c}"], "-", lw=1.0, label="Substructure 2")
+            ax.set(ylabel=f"{q}$_{c}$ [{unit.split('[')[1]}", title=f"({'abcdefghi'[3 * (c - 1) + col]}) {q}, component {c}")
+            ax.grid(True, alpha=0.4)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    axes[0, 0].legend()
+    fig.suptitle(f"Moving frames, {label} (cf. Fig. 7)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def compare_models(fmu, out, stop):
     """The paper's Figs. 8 and 9: tip x1 and the root multiplier for the full FE model and the two 33-DOF
     reduced models, and their ratio to the full model, with the frames updated every step (Section 5)."""
@@ -99,7 +128,8 @@ def compare_models(fmu, out, stop):
     for red, label, _ in models:
         runs[red] = simulate_fmu(fmu, stop_time=stop, output_interval=0.02,
                                  start_values={"reduction": red},
-                                 output=["tip.x1", "root.F1", "n_dof"])
+                                 output=["tip.x1", "root.F1", "n_dof", *FRAME_OUTPUTS])
+        frames_figure(runs[red], label, out / f"fig7_frames_{FIG7_FILES[red]}.png")
     t = runs[0]["time"]
     cols = [t] + [runs[r][c] for r, _, _ in models for c in ("tip.x1", "root.F1")]
     names = ["time"] + [f"{c}[reduction={r}]" for r, _, _ in models for c in ("tip.x1", "root.F1")]
@@ -126,7 +156,8 @@ def compare_models(fmu, out, stop):
         for col in ("tip.x1", "root.F1"):
             dev = np.max(np.abs(runs[red][col][sel] - runs[0][col][sel])) / np.max(np.abs(runs[0][col]))
             print(f"{label}: max deviation of {col} over 12-30 s = {dev:.2e} of the FE model's maximum")
-    print(f"wrote {out / 'models.csv'}, {out / 'fig8_tip_models.png'}, {out / 'fig9_root_models.png'}")
+    print(f"wrote {out / 'models.csv'}, {out / 'fig8_tip_models.png'}, {out / 'fig9_root_models.png'}, "
+          + ", ".join(str(out / f"fig7_frames_{FIG7_FILES[red]}.png") for red, _, _ in models))
 
 
 if __name__ == "__main__":

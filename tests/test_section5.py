@@ -3,6 +3,7 @@
 import re
 
 import numpy as np
+import pytest
 from fmpy import simulate_fmu
 
 from conftest import ROOT, at
@@ -58,3 +59,31 @@ def test_frames_rotate_with_the_rotor(section5_full):
     w = section5_full["rotor.speed"][i]
     for f in ("frame1.omega1", "frame2.omega1"):
         assert abs(section5_full[f][i] - w) <= 0.05 * abs(w), f
+
+
+FRAME_OUTPUTS = [f"frame{k}.{q}{c}" for k in (1, 2) for q in ("theta", "omega", "alpha") for c in (1, 2, 3)]
+
+
+@pytest.mark.parametrize("reduction", [0, 1, 2])
+def test_frames_as_the_paper_describes_fig7(fmu_path, reduction):
+    """Fig. 7 and its discussion (Section 5), for the FE model and both 33-DOF reduced models:
+    in the operating sequence t > t2 = 20 s the first component of both frames' angular velocity is
+    almost constant at 1.6 rad/s (within 1 %) and considerably larger than the second and third
+    (at least five times their largest value); substructure 1's second and third components of theta,
+    omega and alpha are considerably smaller than substructure 2's (at most half their largest value);
+    and the angular acceleration about x1 is close to zero (its RMS at most a tenth of its peak in the
+    speed-up, 0-10 s)."""
+    r = simulate_fmu(fmu_path, output_interval=0.02, start_values={"reduction": reduction}, output=FRAME_OUTPUTS)
+    t = r["time"]
+    op, speed_up = t > 20.0 + 1e-9, t < 10.0
+    peak = lambda k, q, c, sel=op: float(np.max(np.abs(r[f"frame{k}.{q}{c}"][sel])))
+    for k in (1, 2):
+        w1 = r[f"frame{k}.omega1"][op]
+        assert np.all(np.abs(w1 - 1.6) <= 0.01 * 1.6), (k, w1.min(), w1.max())
+        for c in (2, 3):
+            assert 5.0 * peak(k, "omega", c) <= w1.min(), (k, c, peak(k, "omega", c))
+        a1 = r[f"frame{k}.alpha1"]
+        assert np.sqrt(np.mean(a1[op] ** 2)) <= 0.1 * peak(k, "alpha", 1, speed_up), k
+    for q in ("theta", "omega", "alpha"):
+        for c in (2, 3):
+            assert peak(1, q, c) <= 0.5 * peak(2, q, c), (q, c, peak(1, q, c), peak(2, q, c))

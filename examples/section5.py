@@ -1,8 +1,8 @@
 """Runs the Section 5 scene of Holm-Jorgensen & Nielsen through the flexblade FMU with fmpy and writes
 out/section5.csv plus PNG plots like the paper's Figs. 7-9: the frame angular velocities (Fig. 7), the
 tip position along x1 (Fig. 8) and the root force (Fig. 9); then, for the FE model and the two 33-DOF
-reduced models, Fig. 7 in full (theta, omega and alpha of both frames, fig7_frames_<model>.png) and
-Figs. 8-9 with their normalized ratios.
+reduced models, Fig. 7 in full (theta, omega and alpha of both frames, fig7_frames_<model>.png with its
+data in fig7_frames_<model>.csv) and Figs. 8-9 with their normalized ratios (data in models.csv).
 
     .venv/bin/python examples/section5.py [--fmu target/fmu/flexblade.fmu] [--out out] [--stop 30]
                                           [--set name=value ...]
@@ -130,6 +130,8 @@ def compare_models(fmu, out, stop):
                                  start_values={"reduction": red},
                                  output=["tip.x1", "root.F1", "n_dof", *FRAME_OUTPUTS])
         frames_figure(runs[red], label, out / f"fig7_frames_{FIG7_FILES[red]}.png")
+        np.savetxt(out / f"fig7_frames_{FIG7_FILES[red]}.csv", np.column_stack([runs[red]["time"]] + [runs[red][c] for c in FRAME_OUTPUTS]),
+                   delimiter=",", header=",".join(["time"] + FRAME_OUTPUTS), comments="", fmt="%.10g")
     t = runs[0]["time"]
     cols = [t] + [runs[r][c] for r, _, _ in models for c in ("tip.x1", "root.F1")]
     names = ["time"] + [f"{c}[reduction={r}]" for r, _, _ in models for c in ("tip.x1", "root.F1")]

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The study (issue 5, sections 1-3 and 5): builds the study example, runs every configuration in process
-# (out/study/*.csv, the load around the run in load.txt), sets up the Python environment and draws the
-# charts (out/study/*.png, summary.md, auto_verdict.csv).
+# The study (issue 5): builds the study example, runs every configuration in process (sections 1-3 and 5;
+# out/study/*.csv, the load around the run in load.txt), sets up the Python environment and draws the
+# charts (out/study/*.png, summary.md, auto_verdict.csv); then builds the FMU and reproduces the paper's
+# Figs. 7-9 through fmpy for the FE, fixed-fixed and fixed-free models (section 4, examples/section5.py:
+# fig7_frames_*.png/csv, fig8_tip_models.png, fig9_root_models.png, models.csv, section5.csv).
 # Arguments go to the study example, e.g. `frame_update_tol=1e-3`, `sections=pareto,scaling`,
 # `repeats=5`, `out=out/study-1mm` (see the header of examples/study.rs).
 # Takes about 4-5 minutes on 2 cores (the timed sections run on one thread, the stability map on two).
@@ -21,3 +23,5 @@ target/release/examples/study "$@"
 echo "after: $(uptime)" >> "$out/load.txt"
 bash tests/setup_venv.sh
 "$root/.venv/bin/python" examples/study.py --dir "$out"
+cargo run --release -p fmu-build
+"$root/.venv/bin/python" examples/section5.py --out "$out"

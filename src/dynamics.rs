@@ -341,6 +341,9 @@ pub struct System {
     formed_at: Vec<Frame>,
     /// The frame-update operators of each reduced body (`cms::reexpress`); none for an FE body.
     reexpress: Vec<Option<crate::cms::reexpress::Reexpression>>,
+    /// A reduced body's A and P for its frame updates through the FE nodes, when it has no
+    /// `reexpress` operators.
+    nodal: Vec<Option<crate::cms::nodal::NodalRoute>>,
     /// Work storage of `update_frame`: FE nodal (z, ż, z̈) and their re-expression (column-major,
     /// 6 × nodes rows, 3 columns), and a reduced body's three columns.
     fe_work: Vec<f64>,
@@ -368,11 +371,21 @@ impl System {
                 b.basis.as_ref().filter(|_| own).map(|basis| crate::cms::reexpress::Reexpression::new(&basis.a, &basis.projector, &node_s3))
             })
             .collect();
-        let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| 6 * b.mesh.nodes()).max().unwrap_or(0);
+        let nodal: Vec<_> = model
+            .bodies
+            .iter()
+            .zip(&reexpress)
+            .map(|(b, r)| {
+                let node_s3: Vec<f64> = (0..b.mesh.nodes()).map(|j| b.mesh.node_s3(j)).collect();
+                b.basis.as_ref().filter(|_| r.is_none()).map(|basis| crate::cms::nodal::NodalRoute::new(basis, &node_s3))
+            })
+            .collect();
+        // FE nodal columns padded to four rows (`dense`).
+        let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| (6 * b.mesh.nodes()).div_ceil(4) * 4).max().unwrap_or(0);
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (vec![0.0; 3 * nf], vec![0.0; 3 * nf], vec![0.0; 3 * nr]);
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, nodal, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -811,21 +824,22 @@ impl System {
         let (off, n) = (self.model.offsets[k], b.n);
         let nodes = b.mesh.nodes();
         let nf = 6 * nodes;
-        // FE nodal values of (z, ż, z̈), one column each: y = A w for a reduced body (column-major
-        // nf × 3 in `fe_work`), the body's own coordinates for an FE body.
-        let (fe_work, fe_out) = (&mut self.fe_work[..3 * nf], &mut self.fe_out[..3 * nf]);
-        let y: [&[f64]; 3] = match &b.basis {
-            Some(basis) => {
-                let w = &mut self.red_work[..3 * n];
-                for (c, x) in [&s.z, &s.zd, &s.zdd].into_iter().enumerate() {
-                    w[c * n..(c + 1) * n].copy_from_slice(&x[off..off + n]);
-                }
-                let w = faer::MatRef::from_column_major_slice(w, n, 3);
-                let yv = faer::MatMut::from_column_major_slice_mut(fe_work, nf, 3);
-                faer::linalg::matmul::matmul(yv, faer::Accum::Replace, basis.a.as_ref(), w, 1.0, faer::Par::Seq);
-                let (c0, rest) = fe_work.split_at(nf);
-                let (c1, c2) = rest.split_at(nf);
-                [c0, c1, c2]
+        // FE nodal values of (z, ż, z̈), one column each: y = A w for a reduced body (columns
+        // `route.a.ld()` apart in `fe_work`), the body's own coordinates for an FE body.
+        let route = self.nodal[k].as_ref();
+        // The re-expressed columns, `ldo` apart (P's padded row length for a reduced body).
+        let ldo = route.map_or(nf, |r| r.p.ld());
+        let (fe_work, fe_out) = (&mut self.fe_work[..], &mut self.fe_out[..3 * ldo]);
+        // The displacements' map is a rigid shift, which P takes back exactly when P A = I
+        // (`NodalRoute::shift`): then only ż' and z̈' go through the nodes.
+        let nodal_z = route.is_none_or(|r| !r.shifts_exactly());
+        let y: [&[f64]; 3] = match route {
+            Some(route) => {
+                let ld = route.a.ld();
+                route.a.mul_cols([&s.z[off..off + n], &s.zd[off..off + n], &s.zdd[off..off + n]], fe_work);
+                let (c0, rest) = fe_work.split_at(ld);
+                let (c1, c2) = rest.split_at(ld);
+                [&c0[..nf], &c1[..nf], &c2[..nf]]
             }
             None => [&s.z[off..off + n], &s.zd[off..off + n], &s.zdd[off..off + n]],
         };
@@ -840,8 +854,8 @@ impl System {
         let shift = na.x;
         let map = old.rates_map(&new);
         {
-            let (o0, rest) = fe_out.split_at_mut(nf);
-            let (o1, o2) = rest.split_at_mut(nf);
+            let (o0, rest) = fe_out.split_at_mut(ldo);
+            let (o1, o2) = rest.split_at_mut(ldo);
             let put = |o: &mut [f64], i: usize, v: Vector3<f64>| o[i..i + 3].copy_from_slice(v.as_slice());
             for j in 0..nodes {
                 let (i, s3) = (6 * j, b.mesh.node_s3(j));
@@ -850,10 +864,12 @@ impl System {
                 // `RatesMap::apply` at the node, x = s + u with s = s3 e3; and u' = u − shift − Δθ × s,
                 // φ' = φ − Δθ.
                 let x = Vector3::new(u[0], u[1], u[2] + s3);
-                put(o0, i, Vector3::new(u[0] - shift[0] - dtheta[1] * s3, u[1] - shift[1] + dtheta[0] * s3, u[2] - shift[2]));
+                if nodal_z {
+                    put(o0, i, Vector3::new(u[0] - shift[0] - dtheta[1] * s3, u[1] - shift[1] + dtheta[0] * s3, u[2] - shift[2]));
+                    put(o0, i + 3, v3(y[0], i + 3) - dtheta);
+                }
                 put(o1, i, map.cv + map.bx * x + map.q * ud);
                 put(o2, i, map.ca + map.cx * x + 2.0 * (map.bx * ud) + map.q * udd);
-                put(o0, i + 3, v3(y[0], i + 3) - dtheta);
                 put(o1, i + 3, map.cp + map.q * phid);
                 put(o2, i + 3, map.cpp + map.bx * phid + map.q * phidd);
             }
@@ -861,13 +877,22 @@ impl System {
         // Back to the body's coordinates; for a reduced body the M-orthogonal projection that keeps the
         // joined nodes exact (exact for a complete basis).
         let outs = [&mut s.z[off..off + n], &mut s.zd[off..off + n], &mut s.zdd[off..off + n]];
-        match &b.basis {
-            Some(basis) => {
-                let w = &mut self.red_work[..3 * n];
-                let y2 = faer::MatRef::from_column_major_slice(fe_out, nf, 3);
-                faer::linalg::matmul::matmul(faer::MatMut::from_column_major_slice_mut(w, n, 3), faer::Accum::Replace, basis.projector.as_ref(), y2, 1.0, faer::Par::Seq);
-                for (c, x) in outs.into_iter().enumerate() {
-                    x.copy_from_slice(&w[c * n..(c + 1) * n]);
+        match route {
+            Some(route) => {
+                let w = &mut self.red_work[..];
+                let (o0, rest) = fe_out.split_at(ldo);
+                let (o1, o2) = rest.split_at(ldo);
+                if nodal_z {
+                    route.p.mul_cols([o0, o1, o2], w);
+                    for (c, x) in outs.into_iter().enumerate() {
+                        x.copy_from_slice(&w[c * n..(c + 1) * n]);
+                    }
+                } else {
+                    let [z, zd, zdd] = outs;
+                    route.shift(&shift, &dtheta, z);
+                    route.p.mul_cols([o1, o2], w);
+                    zd.copy_from_slice(&w[..n]);
+                    zdd.copy_from_slice(&w[n..2 * n]);
                 }
             }
             None => {

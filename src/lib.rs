@@ -9,6 +9,7 @@ pub mod analysis;
 pub mod assembly;
 pub mod beam;
 pub mod cms;
+pub mod dense;
 pub mod dynamics;
 pub mod error;
 pub mod fmi2;

@@ -1,6 +1,7 @@
 //! Component mode synthesis (Section 3): constraint modes plus truncated fixed-interface normal
 //! modes, kept constant over the run, with every matrix and inertia integral projected once.
 
+pub mod nodal;
 pub mod reexpress;
 
 use crate::modal;

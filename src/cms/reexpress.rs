@@ -35,6 +35,24 @@ pub struct Reexpression {
     pa: Option<ProfileMatrix>,
 }
 
+/// P applied to the nodal fields, each an n-vector: [translation e_a at every node; translation
+/// s3 e_a; rotation e_a], a = 1, 2, 3.
+pub(crate) fn projected_fields(p: &Mat<f64>, node_s3: &[f64]) -> [[Vec<f64>; 3]; 3] {
+    let (n, nf) = (p.nrows(), p.ncols());
+    let field = |f: &dyn Fn(usize, usize) -> f64| -> Vec<f64> { (0..n).map(|r| (0..nf).map(|i| p[(r, i)] * f(i / 6, i % 6)).sum()).collect() };
+    [
+        std::array::from_fn(|a| field(&|_, d| if d == a { 1.0 } else { 0.0 })),
+        std::array::from_fn(|a| field(&|j, d| if d == a { node_s3[j] } else { 0.0 })),
+        std::array::from_fn(|a| field(&|_, d| if d == 3 + a { 1.0 } else { 0.0 })),
+    ]
+}
+
+/// max |P A − I|: zero (to round-off) for a projector onto span(A), which reproduces its own span.
+pub(crate) fn left_inverse_defect(a: &Mat<f64>, p: &Mat<f64>) -> f64 {
+    let (n, pa) = (a.ncols(), p * a);
+    (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).fold(0.0_f64, |m, (i, j)| m.max((pa[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs()))
+}
+
 impl Reexpression {
     /// The operators for basis A (FE DOF × n, 6 per node, node j at s3 = j le) and projection P.
     pub fn new(a: &Mat<f64>, p: &Mat<f64>, node_s3: &[f64]) -> Self {
@@ -68,14 +86,9 @@ impl Reexpression {
                 g_r.push(ProfileMatrix::from_dense(&r));
             }
         }
-        let field = |f: &dyn Fn(usize, usize) -> f64| -> Vec<f64> { (0..n).map(|r| (0..nf).map(|i| p[(r, i)] * f(i / 6, i % 6)).sum()).collect() };
-        let p_t = std::array::from_fn(|a| field(&|_, d| if d == a { 1.0 } else { 0.0 }));
-        let p_s = std::array::from_fn(|a| field(&|j, d| if d == a { node_s3[j] } else { 0.0 }));
-        let p_phi = std::array::from_fn(|a| field(&|_, d| if d == 3 + a { 1.0 } else { 0.0 }));
+        let [p_t, p_s, p_phi] = projected_fields(p, node_s3);
         let m = std::array::from_fn(|_| ProfileMatrix::dense_zeros(n));
-        let pa = p * a;
-        let off = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).fold(0.0_f64, |m, (i, j)| m.max((pa[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs()));
-        let pa = (off > 1e-12).then(|| ProfileMatrix::from_dense(&pa));
+        let pa = (left_inverse_defect(a, p) > 1e-12).then(|| ProfileMatrix::from_dense(&(p * a)));
         Reexpression { g_t, g_r, g_tr, p_t, p_s, p_phi, m, old: Vec::with_capacity(3 * n), pa }
     }
 

@@ -1,0 +1,114 @@
+//! A reduced body's frame update through its FE nodes: y = A w, every node's maps (`frame::RatesMap`
+//! and the first-order shift), w' = P y' (`Basis::projector`); the cheaper route on coarse meshes
+//! (`cms::reexpress` is the one for fine meshes).
+
+use super::Basis;
+use super::reexpress::{left_inverse_defect, projected_fields};
+use crate::dense::{PaddedMat, PaddedRows};
+use nalgebra::Vector3;
+
+/// A and P stored for `PaddedMat`'s products, and the projected rigid shifts.
+#[derive(Debug, Clone)]
+pub struct NodalRoute {
+    pub a: PaddedMat,
+    pub p: PaddedRows,
+    /// P ρ for the six unit rigid shifts ρ (translation e_a; rotation Δθ = e_a about the frame
+    /// origin, which moves node s3 e3 by e_a × s3 e3 and turns it by e_a), when P A = I to 1e-12.
+    /// The displacements then come back as z' = P (A z − ρ) = z − P ρ without a product with P.
+    rigid: Option<[Vec<f64>; 6]>,
+}
+
+impl NodalRoute {
+    pub fn new(basis: &Basis, node_s3: &[f64]) -> Self {
+        let [p_t, p_s, p_phi] = projected_fields(&basis.projector, node_s3);
+        let n = basis.a.ncols();
+        let rigid = (left_inverse_defect(&basis.a, &basis.projector) <= 1e-12).then(|| {
+            // P R_1 = p_phi1 − p_s2, P R_2 = p_phi2 + p_s1, P R_3 = p_phi3 (e_1 × e3 = −e2, e_2 × e3 = e1).
+            let rot = |a: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|i| {
+                        p_phi[a][i]
+                            + if a == 0 {
+                                -p_s[1][i]
+                            } else if a == 1 {
+                                p_s[0][i]
+                            } else {
+                                0.0
+                            }
+                    })
+                    .collect()
+            };
+            [p_t[0].clone(), p_t[1].clone(), p_t[2].clone(), rot(0), rot(1), rot(2)]
+        });
+        NodalRoute { a: PaddedMat::from_faer(basis.a.as_ref()), p: PaddedRows::from_faer(basis.projector.as_ref()), rigid }
+    }
+
+    /// Whether `shift` holds: P A = I, so that P takes a rigid shift of the nodes back exactly.
+    pub fn shifts_exactly(&self) -> bool {
+        self.rigid.is_some()
+    }
+
+    /// z −= P ρ for the shift ρ (u' = u − shift − Δθ × s, φ' = φ − Δθ).
+    ///
+    /// # Panics
+    /// Unless `shifts_exactly` (the displacements must then be projected from the nodes).
+    pub fn shift(&self, shift: &Vector3<f64>, dtheta: &Vector3<f64>, z: &mut [f64]) {
+        let r = self.rigid.as_ref().expect("P A = I");
+        let c = [shift[0], shift[1], shift[2], dtheta[0], dtheta[1], dtheta[2]];
+        for (i, zi) in z.iter_mut().enumerate() {
+            *zi -= c[0] * r[0][i] + c[1] * r[1][i] + c[2] * r[2][i] + c[3] * r[3][i] + c[4] * r[4][i] + c[5] * r[5][i];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::Mat;
+    use faer::linalg::solvers::Solve;
+
+    fn basis(a: Mat<f64>, projector: Mat<f64>) -> Basis {
+        Basis { a, projector, boundary: Vec::new(), kept: Vec::new(), interior: 0, auto: None, joined_deficient: Vec::new() }
+    }
+
+    /// `shift` against P (A w − ρ) through the nodes, for a left inverse P of an A that holds the
+    /// six rigid motions (1e-12 of the values' size); a P with P A ≠ I is not taken for exact.
+    #[test]
+    fn shift_is_the_projected_rigid_shift() {
+        let nodes = 6;
+        let (nf, n) = (6 * nodes, 10);
+        let node_s3: Vec<f64> = (0..nodes).map(|j| 1.7 * j as f64).collect();
+        let val = |i: usize, j: usize| ((i * i * 7 + j * j * 13 + i * j * 5) % 23) as f64 / 23.0 - 0.5;
+        // The first six columns the linearized rigid motions, the others arbitrary.
+        let rigid = |i: usize, c: usize| -> f64 {
+            let (j, d) = (i / 6, i % 6);
+            let s3 = node_s3[j];
+            match (c, d) {
+                (0..=2, d) if d == c => 1.0,
+                (3, 1) => -s3,
+                (4, 0) => s3,
+                (3..=5, d) if d == c => 1.0,
+                _ => 0.0,
+            }
+        };
+        let a = Mat::from_fn(nf, n, |i, c| if c < 6 { rigid(i, c) } else { val(i, c) });
+        let left = (a.transpose() * &a).full_piv_lu().solve(a.transpose());
+        // One refinement, P + (I − P A) P, so that P A = I to round-off however AᵀA is conditioned.
+        let left = &left + (Mat::<f64>::identity(n, n) - &left * &a) * &left;
+        let route = NodalRoute::new(&basis(a.clone(), left.clone()), &node_s3);
+        assert!(route.shifts_exactly());
+        let (shift, dtheta) = (Vector3::new(1e-2, -2e-2, 3e-3), Vector3::new(2e-3, -1e-3, 4e-3));
+        let w: Vec<f64> = (0..n).map(|i| 0.1 * val(i, 3)).collect();
+        let y: Vec<f64> = (0..nf).map(|i| (0..n).map(|c| a[(i, c)] * w[c]).sum()).collect();
+        let rho: Vec<f64> = (0..nf).map(|i| (0..3).map(|c| shift[c] * rigid(i, c) + dtheta[c] * rigid(i, 3 + c)).sum()).collect();
+        let want: Vec<f64> = (0..n).map(|r| (0..nf).map(|i| left[(r, i)] * (y[i] - rho[i])).sum()).collect();
+        let mut z = w.clone();
+        route.shift(&shift, &dtheta, &mut z);
+        let scale = want.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for (g, w) in z.iter().zip(&want) {
+            assert!((g - w).abs() <= 1e-12 * scale, "{g} vs {w}");
+        }
+        let general = Mat::from_fn(n, nf, |i, j| 0.1 * val(j, i + 3));
+        assert!(!NodalRoute::new(&basis(a, general), &node_s3).shifts_exactly());
+    }
+}

@@ -1,0 +1,304 @@
+//! Products of a small dense matrix with two or three columns, y = A X, for the frame updates of
+//! reduced bodies through their FE nodes (A the basis, 66 × 15 on the paper's mesh, and its
+//! projector P, 15 × 66).
+//!
+//! faer's `matmul` spends about 3 k instructions on a 66 × 15 by 15 × 3 product: a third of that
+//! in dispatch and packing decisions made again at every call (callgrind, Section 5 scene). Here the
+//! matrix is stored once column-major with every column padded to a multiple of four rows, so that
+//! the kernel is a fixed register block of rows (three vectors of four) times the columns of X,
+//! compiled for AVX2 + FMA and picked at run time as in `profile`.
+
+use faer::MatRef;
+
+/// Column-major matrix whose columns are padded with zero rows to `ld`, a multiple of four.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaddedMat {
+    rows: usize,
+    cols: usize,
+    ld: usize,
+    val: Vec<f64>,
+}
+
+impl PaddedMat {
+    pub fn from_faer(a: MatRef<'_, f64>) -> Self {
+        let (rows, cols) = (a.nrows(), a.ncols());
+        let ld = rows.div_ceil(4) * 4;
+        let mut val = vec![0.0; ld * cols];
+        for j in 0..cols {
+            for i in 0..rows {
+                val[j * ld + i] = a[(i, j)];
+            }
+        }
+        PaddedMat { rows, cols, ld, val }
+    }
+
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Rows of each column of a product's output, `rows` rounded up to a multiple of four.
+    pub fn ld(&self) -> usize {
+        self.ld
+    }
+
+    /// out[c ld + i] = (A x_c)_i for i < ld (the padding rows come out zero).
+    ///
+    /// # Panics
+    /// If an x_c has fewer than `cols` entries or out fewer than C ld.
+    pub fn mul_cols<const C: usize>(&self, x: [&[f64]; C], out: &mut [f64]) {
+        assert!(C > 0 && x.iter().all(|c| c.len() >= self.cols) && out.len() >= C * self.ld);
+        let x = x.map(|c| &c[..self.cols]);
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { mul_cols_avx::<C>(&self.val, self.ld, x, out) };
+        }
+        mul_cols_imp::<false, C>(&self.val, self.ld, x, out)
+    }
+}
+
+/// `mul_cols_imp` in AVX2 + FMA intrinsics, blocks of 12 rows (three registers per column of X),
+/// the same order of operations.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn mul_cols_avx<const C: usize>(val: &[f64], ld: usize, x: [&[f64]; C], out: &mut [f64]) {
+    use std::arch::x86_64::*;
+    let cols = x[0].len();
+    assert!(ld % 4 == 0 && x.iter().all(|c| c.len() == cols) && val.len() >= cols * ld && out.len() >= C * ld);
+    let mut r0 = 0;
+    while r0 < ld {
+        let q = if r0 + 12 <= ld { 3 } else { 1 };
+        let mut acc = [[_mm256_setzero_pd(); 3]; C];
+        for j in 0..cols {
+            // SAFETY (all pointer reads): j < cols, r0 + 4q ≤ ld (asserted sizes).
+            let col = unsafe { val.as_ptr().add(j * ld + r0) };
+            let a: [__m256d; 3] = std::array::from_fn(|k| if k < q { unsafe { _mm256_loadu_pd(col.add(4 * k)) } } else { _mm256_setzero_pd() });
+            for c in 0..C {
+                let xc = _mm256_set1_pd(unsafe { *x[c].get_unchecked(j) });
+                for k in 0..q {
+                    acc[c][k] = _mm256_fmadd_pd(a[k], xc, acc[c][k]);
+                }
+            }
+        }
+        for c in 0..C {
+            for k in 0..q {
+                // SAFETY: c ld + r0 + 4k + 4 ≤ C ld ≤ out.len().
+                unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(c * ld + r0 + 4 * k), acc[c][k]) };
+            }
+        }
+        r0 += 4 * q;
+    }
+}
+
+#[inline(always)]
+fn mul_cols_imp<const FMA: bool, const C: usize>(val: &[f64], ld: usize, x: [&[f64]; C], out: &mut [f64]) {
+    let mut r0 = 0;
+    while r0 + 12 <= ld {
+        block::<FMA, C, 3>(val, ld, r0, x, out);
+        r0 += 12;
+    }
+    while r0 < ld {
+        block::<FMA, C, 1>(val, ld, r0, x, out);
+        r0 += 4;
+    }
+}
+
+/// Rows r0 .. r0 + 4Q of every output column: 4Q × C accumulators held over the whole sum.
+#[inline(always)]
+fn block<const FMA: bool, const C: usize, const Q: usize>(val: &[f64], ld: usize, r0: usize, x: [&[f64]; C], out: &mut [f64]) {
+    let madd = |a: f64, b: f64, c: f64| if FMA { a.mul_add(b, c) } else { a * b + c };
+    let mut acc = [[[0.0; 4]; Q]; C];
+    let cols = x[0].len();
+    assert!(x.iter().all(|c| c.len() == cols) && r0 + 4 * Q <= ld && val.len() >= cols * ld);
+    for j in 0..cols {
+        // SAFETY: j < cols = every x_c's length, and (j + 1) ld ≤ val.len() with r0 + 4Q ≤ ld (asserted).
+        let (rows, _) = unsafe { val.get_unchecked(j * ld + r0..j * ld + r0 + 4 * Q) }.as_chunks::<4>();
+        for c in 0..C {
+            let xc = unsafe { *x[c].get_unchecked(j) };
+            for q in 0..Q {
+                for l in 0..4 {
+                    acc[c][q][l] = madd(rows[q][l], xc, acc[c][q][l]);
+                }
+            }
+        }
+    }
+    for c in 0..C {
+        for q in 0..Q {
+            out[c * ld + r0 + 4 * q..c * ld + r0 + 4 * q + 4].copy_from_slice(&acc[c][q]);
+        }
+    }
+}
+
+/// Row-major matrix whose rows are padded with zero columns to `ld`, a multiple of four: for a wide
+/// matrix (P, 15 × 66), whose short columns would leave a column kernel mostly loop overhead.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaddedRows {
+    rows: usize,
+    cols: usize,
+    ld: usize,
+    val: Vec<f64>,
+}
+
+impl PaddedRows {
+    pub fn from_faer(a: MatRef<'_, f64>) -> Self {
+        let (rows, cols) = (a.nrows(), a.ncols());
+        let ld = cols.div_ceil(4) * 4;
+        let mut val = vec![0.0; ld * rows];
+        for i in 0..rows {
+            for j in 0..cols {
+                val[i * ld + j] = a[(i, j)];
+            }
+        }
+        PaddedRows { rows, cols, ld, val }
+    }
+
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Entries each x_c of `mul_cols` must have: `cols` rounded up to a multiple of four.
+    pub fn ld(&self) -> usize {
+        self.ld
+    }
+
+    /// out[c rows + i] = (A x_c)_i. The x_c carry `ld` entries, those past `cols` finite (they
+    /// meet the zero padding).
+    ///
+    /// # Panics
+    /// If an x_c has fewer than `ld` entries or out fewer than C rows.
+    pub fn mul_cols<const C: usize>(&self, x: [&[f64]; C], out: &mut [f64]) {
+        assert!(C > 0 && x.iter().all(|c| c.len() >= self.ld) && out.len() >= C * self.rows);
+        let x = x.map(|c| &c[..self.ld]);
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { rows_avx::<C>(&self.val, self.rows, self.ld, x, out) };
+        }
+        rows_imp::<false, C>(&self.val, self.rows, self.ld, x, out)
+    }
+}
+
+/// `rows_imp` in AVX2 + FMA intrinsics (compiled from `rows_imp`, the lanes came out shuffled
+/// across registers at twice the instructions), with the same order of operations.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn rows_avx<const C: usize>(val: &[f64], rows: usize, ld: usize, x: [&[f64]; C], out: &mut [f64]) {
+    use std::arch::x86_64::*;
+    assert!(val.len() >= rows * ld && ld % 4 == 0 && x.iter().all(|c| c.len() >= ld) && out.len() >= C * rows);
+    let mut i = 0;
+    while i < rows {
+        let r = (rows - i).min(4);
+        // SAFETY (all pointer reads): rows i + k < rows, entries < ld of each (asserted), and the x_c
+        // hold ld entries.
+        let p: [*const f64; 4] = std::array::from_fn(|k| unsafe { val.as_ptr().add((i + k.min(r - 1)) * ld) });
+        let mut acc = [[_mm256_setzero_pd(); 4]; C];
+        for q in (0..ld).step_by(4) {
+            let pv: [__m256d; 4] = std::array::from_fn(|k| unsafe { _mm256_loadu_pd(p[k].add(q)) });
+            for c in 0..C {
+                let xv = unsafe { _mm256_loadu_pd(x[c].as_ptr().add(q)) };
+                for k in 0..4 {
+                    acc[c][k] = _mm256_fmadd_pd(pv[k], xv, acc[c][k]);
+                }
+            }
+        }
+        for c in 0..C {
+            for k in 0..r {
+                // (a0 + a2) + (a1 + a3), as `rows_imp` reduces.
+                let h = _mm_add_pd(_mm256_castpd256_pd128(acc[c][k]), _mm256_extractf128_pd::<1>(acc[c][k]));
+                out[c * rows + i + k] = _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+            }
+        }
+        i += 4;
+    }
+}
+
+/// Four rows at a time, each load of an x_c chunk serving the four; one set of four lanes per row
+/// and column, reduced once.
+#[inline(always)]
+fn rows_imp<const FMA: bool, const C: usize>(val: &[f64], rows: usize, ld: usize, x: [&[f64]; C], out: &mut [f64]) {
+    let madd = |a: f64, b: f64, c: f64| if FMA { a.mul_add(b, c) } else { a * b + c };
+    let reduce = |a: [f64; 4]| (a[0] + a[2]) + (a[1] + a[3]);
+    let xs: [&[[f64; 4]]; C] = x.map(|c| c.as_chunks::<4>().0);
+    let mut i = 0;
+    while i < rows {
+        let r = (rows - i).min(4);
+        let mut acc = [[[0.0; 4]; 4]; C];
+        let p: [&[[f64; 4]]; 4] = std::array::from_fn(|k| val[(i + k.min(r - 1)) * ld..(i + k.min(r - 1) + 1) * ld].as_chunks::<4>().0);
+        for q in 0..ld / 4 {
+            for c in 0..C {
+                let xq = xs[c][q];
+                for k in 0..4 {
+                    for l in 0..4 {
+                        acc[c][k][l] = madd(p[k][q][l], xq[l], acc[c][k][l]);
+                    }
+                }
+            }
+        }
+        for c in 0..C {
+            for k in 0..r {
+                out[c * rows + i + k] = reduce(acc[c][k]);
+            }
+        }
+        i += 4;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::Mat;
+
+    /// Against faer's product, for row counts around the register blocks (every remainder of 4 and
+    /// of 12) and both compilations.
+    #[test]
+    fn agrees_with_faer() {
+        for (rows, cols) in [(1, 1), (4, 3), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2)] {
+            let a = Mat::from_fn(rows, cols, |i, j| ((i * 31 + j * 17) as f64 * 0.37).sin());
+            let x = Mat::from_fn(cols, 3, |i, c| ((i * 7 + c * 5) as f64 * 0.21).cos());
+            let want = &a * &x;
+            let p = PaddedMat::from_faer(a.as_ref());
+            let cols3: [Vec<f64>; 3] = std::array::from_fn(|c| (0..cols).map(|i| x[(i, c)]).collect());
+            let check = |out: &[f64], c_count: usize| {
+                for c in 0..c_count {
+                    for i in 0..p.ld() {
+                        let w = if i < rows { want[(i, c)] } else { 0.0 };
+                        assert!((out[c * p.ld() + i] - w).abs() <= 1e-13 * cols as f64, "{rows} x {cols}, ({i}, {c}): {} vs {w}", out[c * p.ld() + i]);
+                    }
+                }
+            };
+            let mut out = vec![f64::NAN; 3 * p.ld()];
+            p.mul_cols([&cols3[0], &cols3[1], &cols3[2]], &mut out);
+            check(&out, 3);
+            let mut out = vec![f64::NAN; 2 * p.ld()];
+            p.mul_cols([&cols3[0], &cols3[1]], &mut out);
+            check(&out, 2);
+            let mut out = vec![f64::NAN; 3 * p.ld()];
+            mul_cols_imp::<false, 3>(&p.val, p.ld, [&cols3[0], &cols3[1], &cols3[2]], &mut out);
+            check(&out, 3);
+            // The row-major kernel, its x padded with ones (they meet zero padding).
+            let pr = PaddedRows::from_faer(a.as_ref());
+            let padded: [Vec<f64>; 3] = std::array::from_fn(|c| (0..pr.ld()).map(|i| if i < cols { x[(i, c)] } else { 1.0 }).collect());
+            let check_rows = |out: &[f64], c_count: usize| {
+                for c in 0..c_count {
+                    for i in 0..rows {
+                        let w = want[(i, c)];
+                        assert!((out[c * rows + i] - w).abs() <= 1e-13 * cols as f64, "rows {rows} x {cols}, ({i}, {c}): {} vs {w}", out[c * rows + i]);
+                    }
+                }
+            };
+            let mut out = vec![f64::NAN; 3 * rows];
+            pr.mul_cols([&padded[0], &padded[1], &padded[2]], &mut out);
+            check_rows(&out, 3);
+            let mut out = vec![f64::NAN; 2 * rows];
+            pr.mul_cols([&padded[0], &padded[1]], &mut out);
+            check_rows(&out, 2);
+            let mut out = vec![f64::NAN; 2 * rows];
+            rows_imp::<false, 2>(&pr.val, rows, pr.ld, [&padded[0], &padded[1]], &mut out);
+            check_rows(&out, 2);
+        }
+    }
+}

@@ -144,7 +144,16 @@ impl ProfileMatrix {
     pub fn mul_add3(c: f64, a: (&ProfileMatrix, &[f64]), b: (&ProfileMatrix, &[f64]), d: (&ProfileMatrix, &[f64]), y: &mut [f64]) {
         debug_assert!(a.0.same_pattern(b.0) && a.0.same_pattern(d.0));
         let m = a.0;
-        simd::mul_add3(m.n, &m.lo, &m.start, [(&a.0.val, a.1), (&b.0.val, b.1), (&d.0.val, d.1)], 3, c, y);
+        let t = [(&a.0.val[..], a.1), (&b.0.val[..], b.1), (&d.0.val[..], d.1)];
+        if m.is_full() && simd::dense_mul_add3(m.n, t, c, y) {
+            return;
+        }
+        simd::mul_add3(m.n, &m.lo, &m.start, t, 3, c, y);
+    }
+
+    /// Every row stores every column (a reduced body's matrices).
+    fn is_full(&self) -> bool {
+        self.val.len() == self.n * self.n
     }
 
     /// xᵀ A y.
@@ -311,6 +320,61 @@ mod simd {
         row_products_imp::<false, F>(n, lo, start, t, terms, emit)
     }
 
+    /// y += c Σ_t A_t x_t for three full n × n row-major A_t, in AVX2 + FMA intrinsics: four rows
+    /// at a time, each x_t chunk loaded once for the four, the last n mod 4 columns by masked loads
+    /// (the row kernel above spent as much on those scalar tails as on the vector part at n = 15).
+    /// False, with y untouched, where the CPU lacks the features.
+    pub fn dense_mul_add3(n: usize, t: [(&[f64], &[f64]); 3], c: f64, y: &mut [f64]) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_fma() {
+            assert!(t.iter().all(|(a, x)| a.len() >= n * n && x.len() >= n) && y.len() >= n);
+            // SAFETY: the CPU has the features; the sizes are asserted.
+            unsafe { dense_mul_add3_avx(n, t, c, y) };
+            return true;
+        }
+        let _ = (n, t, c, y);
+        false
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn dense_mul_add3_avx(n: usize, t: [(&[f64], &[f64]); 3], c: f64, y: &mut [f64]) {
+        use std::arch::x86_64::*;
+        let full = n / 4 * 4;
+        // Lanes 0 .. n mod 4 of the last chunk (a lane is loaded where its mask's top bit is set).
+        let tail = n - full;
+        let mask = _mm256_setr_epi64x(if tail > 0 { -1 } else { 0 }, if tail > 1 { -1 } else { 0 }, if tail > 2 { -1 } else { 0 }, 0);
+        let mut i = 0;
+        while i < n {
+            let r = (n - i).min(4);
+            let mut acc = [_mm256_setzero_pd(); 4];
+            for (a, x) in t {
+                // SAFETY (all pointer reads): rows i + k.min(r − 1) < n of n entries each, chunks
+                // below `full`, the masked chunk's lanes below n.
+                let rows: [*const f64; 4] = std::array::from_fn(|k| unsafe { a.as_ptr().add((i + k.min(r - 1)) * n) });
+                let mut q = 0;
+                while q < full {
+                    let xv = unsafe { _mm256_loadu_pd(x.as_ptr().add(q)) };
+                    for k in 0..4 {
+                        acc[k] = _mm256_fmadd_pd(unsafe { _mm256_loadu_pd(rows[k].add(q)) }, xv, acc[k]);
+                    }
+                    q += 4;
+                }
+                if tail > 0 {
+                    let xv = unsafe { _mm256_maskload_pd(x.as_ptr().add(full), mask) };
+                    for k in 0..4 {
+                        acc[k] = _mm256_fmadd_pd(unsafe { _mm256_maskload_pd(rows[k].add(full), mask) }, xv, acc[k]);
+                    }
+                }
+            }
+            for k in 0..r {
+                let h = _mm_add_pd(_mm256_castpd256_pd128(acc[k]), _mm256_extractf128_pd::<1>(acc[k]));
+                y[i + k] += c * _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+            }
+            i += 4;
+        }
+    }
+
     /// y_i += c Σ_t (A_t x_t)_i.
     pub fn mul_add3(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, c: f64, y: &mut [f64]) {
         row_products(n, lo, start, t, terms, &mut |i, v| y[i] += c * v);
@@ -343,6 +407,24 @@ mod simd {
             // Rows in runs of five with equal columns (a block of four and a single), every tail length.
             for n in [11, 12, 15] {
                 check(n);
+            }
+        }
+
+        /// The dense kernel against plain sums, for every n mod 4 and fewer than four rows left.
+        #[test]
+        fn dense_kernel_agrees_with_plain_sums() {
+            for n in [1, 2, 3, 4, 5, 6, 7, 13, 15, 18] {
+                let vals: Vec<Vec<f64>> = (0..3).map(|t| (0..n * n).map(|k| ((k * 7 + t * 3) % 13) as f64 - 6.0).collect()).collect();
+                let xs: Vec<Vec<f64>> = (0..3).map(|t| (0..n).map(|j| (j as f64 + t as f64).sin()).collect()).collect();
+                let t = [(&vals[0][..], &xs[0][..]), (&vals[1][..], &xs[1][..]), (&vals[2][..], &xs[2][..])];
+                let mut y = vec![1.0; n];
+                if !dense_mul_add3(n, t, -2.0, &mut y) {
+                    return;
+                }
+                for i in 0..n {
+                    let want = 1.0 - 2.0 * (0..3).map(|k| (0..n).map(|j| vals[k][i * n + j] * xs[k][j]).sum::<f64>()).sum::<f64>();
+                    assert!((y[i] - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, row {i}: {} vs {want}", y[i]);
+                }
             }
         }
 

@@ -133,6 +133,52 @@ fn block<const FMA: bool, const C: usize, const Q: usize>(val: &[f64], ld: usize
     }
 }
 
+/// out = A x for a column-major A with column stride `ld` (a multiple of four, the padding rows
+/// zero or finite) and x.len() columns; out holds ld entries. One column: blocks of 32 rows in eight
+/// registers, then of 4 (the dense K̂⁻¹ of a reduced model's solves, 44 × 44 in a stride of 48;
+/// faer's matrix-vector product took 2.7 k instructions there).
+///
+/// # Panics
+/// If `val` holds fewer than x.len() columns or `out` fewer than ld entries.
+pub fn gemv(val: &[f64], ld: usize, x: &[f64], out: &mut [f64]) {
+    assert!(ld % 4 == 0 && val.len() >= x.len() * ld && out.len() >= ld);
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        let mut r0 = 0;
+        while r0 + 32 <= ld {
+            // SAFETY: the CPU has the features; r0 + 32 ≤ ld and the sizes are asserted.
+            unsafe { gemv_block_avx::<8>(val, ld, r0, x, out) };
+            r0 += 32;
+        }
+        while r0 < ld {
+            // SAFETY: as above, r0 + 4 ≤ ld.
+            unsafe { gemv_block_avx::<1>(val, ld, r0, x, out) };
+            r0 += 4;
+        }
+        return;
+    }
+    mul_cols_imp::<false, 1>(val, ld, [x], out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn gemv_block_avx<const Q: usize>(val: &[f64], ld: usize, r0: usize, x: &[f64], out: &mut [f64]) {
+    use std::arch::x86_64::*;
+    let mut acc = [_mm256_setzero_pd(); Q];
+    for (j, xj) in x.iter().enumerate() {
+        // SAFETY: column j < x.len() of ld entries, rows r0 + 4Q ≤ ld (the callers' bounds).
+        let col = unsafe { val.as_ptr().add(j * ld + r0) };
+        let xv = _mm256_set1_pd(*xj);
+        for k in 0..Q {
+            acc[k] = _mm256_fmadd_pd(unsafe { _mm256_loadu_pd(col.add(4 * k)) }, xv, acc[k]);
+        }
+    }
+    for k in 0..Q {
+        // SAFETY: r0 + 4Q ≤ ld ≤ out.len().
+        unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(r0 + 4 * k), acc[k]) };
+    }
+}
+
 /// Row-major matrix whose rows are padded with zero columns to `ld`, a multiple of four: for a wide
 /// matrix (P, 15 × 66), whose short columns would leave a column kernel mostly loop overhead.
 #[derive(Debug, Clone, PartialEq)]
@@ -256,7 +302,7 @@ mod tests {
     /// of 12) and both compilations.
     #[test]
     fn agrees_with_faer() {
-        for (rows, cols) in [(1, 1), (4, 3), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2)] {
+        for (rows, cols) in [(1, 1), (4, 3), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2), (44, 44), (70, 9)] {
             let a = Mat::from_fn(rows, cols, |i, j| ((i * 31 + j * 17) as f64 * 0.37).sin());
             let x = Mat::from_fn(cols, 3, |i, c| ((i * 7 + c * 5) as f64 * 0.21).cos());
             let want = &a * &x;
@@ -299,6 +345,13 @@ mod tests {
             let mut out = vec![f64::NAN; 2 * rows];
             rows_imp::<false, 2>(&pr.val, rows, pr.ld, [&padded[0], &padded[1]], &mut out);
             check_rows(&out, 2);
+            // One column, the stride-padded layout `gemv` reads.
+            let mut out = vec![f64::NAN; p.ld()];
+            gemv(&p.val, p.ld(), &cols3[1], &mut out);
+            for i in 0..p.ld() {
+                let w = if i < rows { want[(i, 1)] } else { 0.0 };
+                assert!((out[i] - w).abs() <= 1e-13 * cols as f64, "gemv {rows} x {cols}, row {i}: {} vs {w}", out[i]);
+            }
         }
     }
 }

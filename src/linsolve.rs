@@ -20,7 +20,7 @@ struct DenseLu {
     slots: Vec<usize>,
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
-    /// K̂⁻¹ from the factors (same stride), and the right-hand side while it is multiplied.
+    /// K̂⁻¹ from the factors (same stride), and the product with it (ld entries).
     inv: Vec<f64>,
     tmp: Vec<f64>,
 }
@@ -86,7 +86,7 @@ impl SparseKkt {
         ]);
         let dense = use_dense.then(|| {
             let ld = n.next_multiple_of(8);
-            DenseLu { ld, lu: vec![0.0; ld * n], slots: order.iter().map(|&(i, j)| j * ld + i).collect(), perm: vec![0; n], perm_inv: vec![0; n], inv: vec![0.0; ld * n], tmp: vec![0.0; n] }
+            DenseLu { ld, lu: vec![0.0; ld * n], slots: order.iter().map(|&(i, j)| j * ld + i).collect(), perm: vec![0; n], perm_inv: vec![0; n], inv: vec![0.0; ld * n], tmp: vec![0.0; ld] }
         });
         Ok(SparseKkt { n, mat, slots, cursor: 0, symbolic, numeric: NumericLu::new(), mem: MemBuffer::new(req), rhs: Mat::zeros(n, 1), dense })
     }
@@ -157,11 +157,8 @@ impl SparseKkt {
         debug_assert!(x[..head].iter().all(|v| *v == 0.0));
         if let Some(d) = self.dense.as_mut() {
             let n = self.n;
-            d.tmp[..n - head].copy_from_slice(&x[head..]);
-            let inv = faer::MatRef::from_column_major_slice_with_stride(&d.inv, n, n, d.ld).subcols(head, n - head);
-            let b = faer::MatRef::from_column_major_slice(&d.tmp[..n - head], n - head, 1);
-            let out = faer::MatMut::from_column_major_slice_mut(x, n, 1);
-            faer::linalg::matmul::matmul(out, faer::Accum::Replace, inv, b, 1.0, Par::Seq);
+            crate::dense::gemv(&d.inv[head * d.ld..], d.ld, &x[head..], &mut d.tmp);
+            x.copy_from_slice(&d.tmp[..n]);
             return;
         }
         self.solve(x);
@@ -171,11 +168,9 @@ impl SparseKkt {
     pub fn solve(&mut self, x: &mut [f64]) {
         if let Some(d) = self.dense.as_mut() {
             let n = self.n;
-            d.tmp.copy_from_slice(x);
-            let inv = faer::MatRef::from_column_major_slice_with_stride(&d.inv, n, n, d.ld);
-            let b = faer::MatRef::from_column_major_slice(&d.tmp, n, 1);
-            let out = faer::MatMut::from_column_major_slice_mut(x, n, 1);
-            faer::linalg::matmul::matmul(out, faer::Accum::Replace, inv, b, 1.0, Par::Seq);
+            // The product with K̂⁻¹ (`dense::gemv`; the padding rows of the inverse are zero).
+            crate::dense::gemv(&d.inv, d.ld, x, &mut d.tmp);
+            x.copy_from_slice(&d.tmp[..n]);
             return;
         }
         for (i, v) in x.iter().enumerate() {

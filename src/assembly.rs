@@ -122,6 +122,8 @@ pub struct Model {
     /// Offset of each body's coordinates in the global vector; offsets[nb] = number of body DOF.
     pub offsets: Vec<usize>,
     pub rows: Vec<Row>,
+    /// Whether a row reads boundary node `Ends::idx(e)` (the outermost tip is in none).
+    constrained: Vec<bool>,
 }
 
 impl Model {
@@ -130,7 +132,19 @@ impl Model {
         for b in &bodies {
             offsets.push(offsets.last().unwrap() + b.n);
         }
-        Model { bodies, offsets, rows }
+        let mut constrained = vec![false; 2 * bodies.len()];
+        for row in &rows {
+            let (a, b) = match row {
+                Row::Position { a, b, .. } => (*a, *b),
+                Row::RootOnHub { a, .. } => (*a, None),
+                Row::Orientation { a, b: Partner::Body(e, _), .. } => (*a, Some(*e)),
+                Row::Orientation { a, .. } => (*a, None),
+            };
+            for e in std::iter::once(a).chain(b) {
+                constrained[Ends::idx(e)] = true;
+            }
+        }
+        Model { bodies, offsets, rows, constrained }
     }
 
     pub fn n_dof(&self) -> usize {
@@ -157,7 +171,8 @@ impl Model {
         NodeValues { u: o.displacement(y), phi: o.rotation(y) }
     }
 
-    /// Fills `ends` with the boundary nodes' displacement and exp(φ̃) for coordinates z.
+    /// Fills `ends` with the boundary nodes' displacement and exp(φ̃) for coordinates z, for the
+    /// nodes a constraint row reads (the others keep what they held).
     pub fn fill_ends(&self, z: &[f64], frames: &[Frame], ends: &mut Ends) {
         let n = 2 * self.bodies.len();
         ends.u.resize(n, Vector3::zeros());
@@ -167,6 +182,9 @@ impl Model {
             let f = &frames[body];
             for at_b in [false, true] {
                 let e = End { body, at_b };
+                if !self.constrained[Ends::idx(e)] {
+                    continue;
+                }
                 let v = self.node_values(e, z);
                 let s = Vector3::new(0.0, 0.0, if at_b { self.bodies[body].length } else { 0.0 });
                 ends.u[Ends::idx(e)] = v.u;

@@ -344,6 +344,8 @@ pub struct System {
     /// A reduced body's A and P for its frame updates through the FE nodes, when it has no
     /// `reexpress` operators.
     nodal: Vec<Option<crate::cms::nodal::NodalRoute>>,
+    /// Whether a body has structural damping (C0 ≠ 0; the Section 5 scene has none).
+    damped: Vec<bool>,
     /// Work storage of `update_frame`: FE nodal (z, ż, z̈) and their re-expression (column-major,
     /// 6 × nodes rows, 3 columns), and a reduced body's three columns.
     fe_work: Vec<f64>,
@@ -384,8 +386,9 @@ impl System {
         let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| (6 * b.mesh.nodes()).div_ceil(4) * 4).max().unwrap_or(0);
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (vec![0.0; 3 * nf], vec![0.0; 3 * nf], vec![0.0; 3 * nr]);
+        let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, nodal, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, nodal, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -513,13 +516,9 @@ impl System {
             None => (Vector3::zeros(), Vector3::zeros()),
         };
         let force = fr.r * local + fixed + inputs.f_ext;
-        let m = self.motion(lp.body, &lp.observer, lp.s3, s);
-        let (_, v, _) = fr.point_kinematics(&m);
-        let mut p_ext = force.dot(&v);
+        let mut p_ext = force.dot(&self.point_velocity(lp.body, &lp.observer, lp.s3, s));
         for (st, fs) in self.stations.iter().zip(inputs.f_station.iter()) {
-            let m = self.motion(st.body, &st.observer, st.s3, s);
-            let (_, v, _) = s.frames[st.body].point_kinematics(&m);
-            p_ext += Vector3::from(*fs).dot(&v);
+            p_ext += Vector3::from(*fs).dot(&self.point_velocity(st.body, &st.observer, st.s3, s));
         }
         if inputs.root_torque != 0.0 {
             let b = &self.model.bodies[0];
@@ -528,11 +527,19 @@ impl System {
             p_ext += inputs.root_torque * (s.hub_pose().r * Vector3::x()).dot(&w);
         }
         let mut p_damp = 0.0;
-        for (k, b) in self.model.bodies.iter().enumerate() {
+        for (k, b) in self.model.bodies.iter().enumerate().filter(|(k, _)| self.damped[*k]) {
             let yd = self.model.body_slice(k, &s.zd);
             p_damp += b.c0.quad(yd, yd);
         }
         (p_ext, p_damp)
+    }
+
+    /// Fixed-frame velocity of a body point read through an observer (`point_kinematics`' v,
+    /// without the rotations and accelerations it does not need).
+    fn point_velocity(&self, body: usize, o: &Observer, s3: f64, s: &State) -> Vector3<f64> {
+        let f = &s.frames[body];
+        let x = Vector3::new(0.0, 0.0, s3) + o.displacement(self.model.body_slice(body, &s.z));
+        f.vc + f.r * (f.omega.cross(&x) + o.displacement(self.model.body_slice(body, &s.zd)))
     }
 
     /// Relative motion of a body point read through an observer.

@@ -10,6 +10,16 @@ pub fn rodrigues(theta: &Vector3<f64>) -> Matrix3<f64> {
     if t < 1e-300 {
         return Matrix3::identity();
     }
+    if t <= 0.1 {
+        // R = I + (sin t / t) θ̃ + ((1 − cos t) / t²) θ̃², both coefficients by their Taylor series in
+        // t² to t⁸ (the first terms left out are below 3e-18 at t = 0.1): the node rotations the
+        // constraint rows read are this small, and libm's sin_cos was 3 % of a reduced step.
+        let t2 = t * t;
+        let a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
+        let b = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
+        let w = skew(theta);
+        return Matrix3::identity() + w * a + w * w * b;
+    }
     let n = theta / t;
     let (s, c) = t.sin_cos();
     Matrix3::identity() * c + n * n.transpose() * (1.0 - c) + skew(&n) * s
@@ -281,6 +291,26 @@ mod tests {
         let got = old.rates_map(&new).apply(&m);
         for (g, w) in got.iter().zip([want.xd, want.xdd, want.phid, want.phidd]) {
             assert!((g - w).norm() <= 1e-12 * (1.0 + w.norm()), "{g} against {w}");
+        }
+    }
+
+    /// The small-angle series branch against the closed form the function uses above t = 0.1, from
+    /// 1e-8 to the branch limit and just above it: within 2e-16 entry by entry, and orthogonal to
+    /// round-off.
+    #[test]
+    fn rodrigues_series_equals_the_closed_form() {
+        let closed = |th: &Vector3<f64>| {
+            let t = th.norm();
+            let n = th / t;
+            let (s, c) = t.sin_cos();
+            Matrix3::identity() * c + n * n.transpose() * (1.0 - c) + skew(&n) * s
+        };
+        let dir = Vector3::new(0.3, -0.5, 0.81).normalize();
+        for t in [1e-8, 1e-5, 1e-3, 0.01, 0.05, 0.0999, 0.1, 0.1001] {
+            let th = dir * t;
+            let (r, want) = (rodrigues(&th), closed(&th));
+            assert!((r - want).abs().max() <= 2e-16, "t = {t}: {}", (r - want).abs().max());
+            assert!((r.transpose() * r - Matrix3::identity()).abs().max() <= 4e-16, "t = {t}: not orthogonal");
         }
     }
 

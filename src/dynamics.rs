@@ -106,11 +106,40 @@ pub struct State {
 /// The iterate and step length K̂ was last assembled and factorized at: K̂ is a function of them
 /// alone, so a state that carries its source continues exactly (bit for bit) in any instance, which
 /// rebuilds that factorization when its own is another (`System::step`).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct KSource {
     pub dt: f64,
     /// The iterate (its own `k_source` is none).
     pub state: State,
+    /// Which recording this is a copy of (`record_k_source` numbers them process-wide; 0 for a source
+    /// built otherwise, e.g. from a serialized FMU state). Copies of one recording hold the same
+    /// values, since a recorded source is never changed, so equal nonzero numbers skip comparing or
+    /// copying the state (a deep copy and a comparison of it in every step).
+    generation: u64,
+}
+
+/// Sources are equal by value (the recording number aside).
+impl PartialEq for KSource {
+    fn eq(&self, o: &Self) -> bool {
+        (self.generation != 0 && self.generation == o.generation) || (self.dt == o.dt && self.state == o.state)
+    }
+}
+
+impl KSource {
+    /// Makes this source a copy of `o`, reusing its vectors; nothing to copy when it already is one.
+    fn assign_from(&mut self, o: &KSource) {
+        if self.generation == 0 || self.generation != o.generation {
+            self.dt = o.dt;
+            self.state.assign_from(&o.state);
+            self.generation = o.generation;
+        }
+    }
+}
+
+/// The next `KSource::generation`.
+fn next_generation() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 impl State {
@@ -124,10 +153,7 @@ impl State {
         zdd.clone_from(&o.zdd);
         lam.clone_from(&o.lam);
         match (&mut k_source, &o.k_source) {
-            (Some(mine), Some(theirs)) => {
-                mine.dt = theirs.dt;
-                mine.state.assign_from(&theirs.state);
-            }
+            (Some(mine), Some(theirs)) => mine.assign_from(theirs),
             (_, theirs) => k_source = theirs.clone(),
         }
         // Every other field is Copy (the compiler checks that here).
@@ -142,13 +168,14 @@ impl State {
                 b.dt = dt;
                 b.state.assign_from(self);
             }
-            None => src = Some(Box::new(KSource { dt, state: self.clone() })),
+            None => src = Some(Box::new(KSource { dt, state: self.clone(), generation: 0 })),
         }
         // Sources compare by value (`System::step`); the diagnostics K̂ does not depend on are
         // cleared (the first frame round of a step leaves `residual` NaN, which equals nothing).
         if let Some(b) = &mut src {
             b.state.residual = 0.0;
             b.state.gap = 0.0;
+            b.generation = next_generation();
         }
         self.k_source = src;
     }
@@ -191,7 +218,7 @@ impl State {
                 if state.k_source.is_some() || !(v[base + 1] > 0.0) {
                     return Err("state holds a malformed K̂ source".into());
                 }
-                Some(Box::new(KSource { dt: v[base + 1], state }))
+                Some(Box::new(KSource { dt: v[base + 1], state, generation: 0 }))
             }
             _ => None,
         };
@@ -298,10 +325,7 @@ impl Factored {
     /// Records k as what is factorized (no allocation once recorded).
     fn set(&mut self, k: &KSource) {
         match &mut self.src {
-            Some(mine) => {
-                mine.dt = k.dt;
-                mine.state.assign_from(&k.state);
-            }
+            Some(mine) => mine.assign_from(k),
             None => self.src = Some(k.clone()),
         }
         self.valid = true;

@@ -371,7 +371,7 @@ pub struct System {
     /// Whether a body has structural damping (C0 ≠ 0; the Section 5 scene has none).
     damped: Vec<bool>,
     /// Work storage of `update_frame`: FE nodal (z, ż, z̈) and their re-expression (column-major,
-    /// 6 × nodes rows, 3 columns), and a reduced body's three columns.
+    /// 6 × nodes rows padded to four for `dense`, 3 columns), and a reduced body's three columns.
     fe_work: Vec<f64>,
     fe_out: Vec<f64>,
     red_work: Vec<f64>,

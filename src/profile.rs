@@ -156,8 +156,23 @@ impl ProfileMatrix {
         self.val.len() == self.n * self.n
     }
 
+    /// xᵀ A_t y for three matrices at once (one pass over x and y when all three are full).
+    pub fn quads3(a: [&ProfileMatrix; 3], x: &[f64], y: &[f64]) -> [f64; 3] {
+        if a.iter().all(|m| m.is_full() && m.n == a[0].n) {
+            if let Some(q) = simd::dense_quads::<3>(a[0].n, a.map(|m| &m.val[..]), x, y) {
+                return q;
+            }
+        }
+        a.map(|m| m.quad(x, y))
+    }
+
     /// xᵀ A y.
     pub fn quad(&self, x: &[f64], y: &[f64]) -> f64 {
+        if self.is_full() {
+            if let Some(q) = simd::dense_quad(self.n, &self.val, x, y) {
+                return q;
+            }
+        }
         simd::quad(self.n, &self.lo, &self.start, &self.val, x, y)
     }
 
@@ -329,16 +344,86 @@ mod simd {
         if avx2_fma() {
             assert!(t.iter().all(|(a, x)| a.len() >= n * n && x.len() >= n) && y.len() >= n);
             // SAFETY: the CPU has the features; the sizes are asserted.
-            unsafe { dense_mul_add3_avx(n, t, c, y) };
+            unsafe { dense_rows_avx::<3, _>(n, t, &mut |i, v| y[i] += c * v) };
             return true;
         }
         let _ = (n, t, c, y);
         false
     }
 
+    /// xᵀ A y for a full n × n row-major A by the same kernel as `dense_mul_add3`; none without the
+    /// features.
+    pub fn dense_quad(n: usize, a: &[f64], x: &[f64], y: &[f64]) -> Option<f64> {
+        dense_quads::<1>(n, [a], x, y).map(|q| q[0])
+    }
+
+    /// xᵀ A_t y for T full n × n row-major A_t at once, each chunk of y loaded once for all of them
+    /// (the energies and momenta of the outputs take nine of these per reduced body and step, in
+    /// three such groups); none without the features.
+    pub fn dense_quads<const T: usize>(n: usize, a: [&[f64]; T], x: &[f64], y: &[f64]) -> Option<[f64; T]> {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_fma() {
+            assert!(a.iter().all(|a| a.len() >= n * n) && x.len() >= n && y.len() >= n);
+            // SAFETY: the CPU has the features; the sizes are asserted.
+            return Some(unsafe { dense_quads_avx::<T>(n, a, x, y) });
+        }
+        let _ = (n, a, x, y);
+        None
+    }
+
+    /// `dense_quads`: four rows at a time, the row sums of each A_t reduced and weighted by x.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn dense_mul_add3_avx(n: usize, t: [(&[f64], &[f64]); 3], c: f64, y: &mut [f64]) {
+    unsafe fn dense_quads_avx<const T: usize>(n: usize, a: [&[f64]; T], x: &[f64], y: &[f64]) -> [f64; T] {
+        use std::arch::x86_64::*;
+        let full = n / 4 * 4;
+        let tail = n - full;
+        let mask = _mm256_setr_epi64x(if tail > 0 { -1 } else { 0 }, if tail > 1 { -1 } else { 0 }, if tail > 2 { -1 } else { 0 }, 0);
+        let mut out = [0.0; T];
+        let mut i = 0;
+        while i < n {
+            let r = (n - i).min(4);
+            let mut acc = [[_mm256_setzero_pd(); 4]; T];
+            // SAFETY (all pointer reads): rows i + k.min(r − 1) < n of n entries each, chunks below
+            // `full`, the masked chunk's lanes below n.
+            let rows: [[*const f64; 4]; T] = std::array::from_fn(|t| std::array::from_fn(|k| unsafe { a[t].as_ptr().add((i + k.min(r - 1)) * n) }));
+            let mut q = 0;
+            while q < full {
+                let yv = unsafe { _mm256_loadu_pd(y.as_ptr().add(q)) };
+                for t in 0..T {
+                    for k in 0..4 {
+                        acc[t][k] = _mm256_fmadd_pd(unsafe { _mm256_loadu_pd(rows[t][k].add(q)) }, yv, acc[t][k]);
+                    }
+                }
+                q += 4;
+            }
+            if tail > 0 {
+                let yv = unsafe { _mm256_maskload_pd(y.as_ptr().add(full), mask) };
+                for t in 0..T {
+                    for k in 0..4 {
+                        acc[t][k] = _mm256_fmadd_pd(unsafe { _mm256_maskload_pd(rows[t][k].add(full), mask) }, yv, acc[t][k]);
+                    }
+                }
+            }
+            for t in 0..T {
+                for k in 0..r {
+                    let h = _mm_add_pd(_mm256_castpd256_pd128(acc[t][k]), _mm256_extractf128_pd::<1>(acc[t][k]));
+                    out[t] += x[i + k] * _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+                }
+            }
+            i += 4;
+        }
+        out
+    }
+
+    /// emit(i, Σ_t (A_t x_t)_i) for the full row-major A_t: four rows at a time, each x_t chunk
+    /// loaded once for the four, the last n mod 4 columns by masked loads.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 and FMA; every A_t holds n × n entries and every x_t n.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn dense_rows_avx<const T: usize, F: FnMut(usize, f64)>(n: usize, t: [(&[f64], &[f64]); T], emit: &mut F) {
         use std::arch::x86_64::*;
         let full = n / 4 * 4;
         // Lanes 0 .. n mod 4 of the last chunk (a lane is loaded where its mask's top bit is set).
@@ -369,7 +454,7 @@ mod simd {
             }
             for k in 0..r {
                 let h = _mm_add_pd(_mm256_castpd256_pd128(acc[k]), _mm256_extractf128_pd::<1>(acc[k]));
-                y[i + k] += c * _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+                emit(i + k, _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h))));
             }
             i += 4;
         }
@@ -410,7 +495,8 @@ mod simd {
             }
         }
 
-        /// The dense kernel against plain sums, for every n mod 4 and fewer than four rows left.
+        /// The dense kernels (products and xᵀ A y) against plain sums, for every n mod 4 and fewer than
+        /// four rows left.
         #[test]
         fn dense_kernel_agrees_with_plain_sums() {
             for n in [1, 2, 3, 4, 5, 6, 7, 13, 15, 18] {
@@ -424,6 +510,12 @@ mod simd {
                 for i in 0..n {
                     let want = 1.0 - 2.0 * (0..3).map(|k| (0..n).map(|j| vals[k][i * n + j] * xs[k][j]).sum::<f64>()).sum::<f64>();
                     assert!((y[i] - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, row {i}: {} vs {want}", y[i]);
+                }
+                let q = dense_quad(n, &vals[1], &xs[0], &xs[2]).expect("the features, as above");
+                let qs = dense_quads::<3>(n, [&vals[0], &vals[1], &vals[2]], &xs[0], &xs[2]).expect("the features");
+                for (t, q) in [(1, q), (0, qs[0]), (1, qs[1]), (2, qs[2])] {
+                    let want: f64 = (0..n).map(|i| xs[0][i] * (0..n).map(|j| vals[t][i * n + j] * xs[2][j]).sum::<f64>()).sum();
+                    assert!((q - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, term {t}: quad {q} vs {want}");
                 }
             }
         }

@@ -370,11 +370,13 @@ impl Substructure {
     pub fn moments(&self, y: &[f64], yd: &[f64]) -> Moments {
         let m3 = |v: &[Vec<f64>; 3], x: &[f64]| Vector3::new(dot(&v[0], x), dot(&v[1], x), dot(&v[2], x));
         let mut q = Matrix3::zeros();
+        let diag = ProfileMatrix::quads3([&self.s_diag[0], &self.s_diag[1], &self.s_diag[2]], y, y);
+        let sym = ProfileMatrix::quads3([&self.s_sym[0], &self.s_sym[1], &self.s_sym[2]], y, y);
         for p in 0..3 {
-            q[(p, p)] = self.s_diag[p].quad(y, y);
+            q[(p, p)] = diag[p];
         }
         for (p, r) in [(0, 1), (0, 2), (1, 2)] {
-            let v = 0.5 * self.s_sym[pair(p, r)].quad(y, y);
+            let v = 0.5 * sym[pair(p, r)];
             q[(p, r)] = v;
             q[(r, p)] = v;
         }
@@ -384,7 +386,7 @@ impl Substructure {
             svy: m3(&self.sv, y),
             svyd: m3(&self.sv, yd),
             q,
-            c: std::array::from_fn(|k| self.s_skew[k].quad(y, yd)),
+            c: ProfileMatrix::quads3([&self.s_skew[0], &self.s_skew[1], &self.s_skew[2]], y, yd),
             tors_yd: dot(&self.tors, yd),
             m_yd_yd: self.mass.quad(yd, yd),
         }

@@ -371,7 +371,9 @@ mod simd {
         None
     }
 
-    /// `dense_quads`: four rows at a time, the row sums of each A_t reduced and weighted by x.
+    /// `dense_quads`: four rows at a time, the row sums of each A_t reduced and weighted by x. (One
+    /// kernel with `dense_rows_avx`, a set of lanes per term, cost 4 % more of the whole scene: the
+    /// products sum their terms in the lanes, the forms share each chunk of y.)
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn dense_quads_avx<const T: usize>(n: usize, a: [&[f64]; T], x: &[f64], y: &[f64]) -> [f64; T] {

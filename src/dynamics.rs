@@ -388,24 +388,20 @@ impl System {
         // A reduced body's frame update runs in its own coordinates when that is cheaper than going
         // through the FE nodes (`cms::reexpress`): about 45 n² against 36 n per node, measured
         // (callgrind, Section 5) 20 k against 14 k instructions per update at 11 nodes and n = 15, 18.
-        let reexpress: Vec<_> = model
+        // Otherwise (and for a reduced body only) through its FE nodes (`cms::nodal`).
+        let (reexpress, nodal): (Vec<_>, Vec<_>) = model
             .bodies
             .iter()
             .map(|b| {
                 let node_s3: Vec<f64> = (0..b.mesh.nodes()).map(|j| b.mesh.node_s3(j)).collect();
                 let own = settings.reduced_frame_updates.unwrap_or(b.mesh.nodes() > b.n);
-                b.basis.as_ref().filter(|_| own).map(|basis| crate::cms::reexpress::Reexpression::new(&basis.a, &basis.projector, &node_s3))
+                match &b.basis {
+                    Some(basis) if own => (Some(crate::cms::reexpress::Reexpression::new(&basis.a, &basis.projector, &node_s3)), None),
+                    Some(basis) => (None, Some(crate::cms::nodal::NodalRoute::new(basis, &node_s3))),
+                    None => (None, None),
+                }
             })
-            .collect();
-        let nodal: Vec<_> = model
-            .bodies
-            .iter()
-            .zip(&reexpress)
-            .map(|(b, r)| {
-                let node_s3: Vec<f64> = (0..b.mesh.nodes()).map(|j| b.mesh.node_s3(j)).collect();
-                b.basis.as_ref().filter(|_| r.is_none()).map(|basis| crate::cms::nodal::NodalRoute::new(basis, &node_s3))
-            })
-            .collect();
+            .unzip();
         // FE nodal columns padded to four rows (`dense`).
         let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| (6 * b.mesh.nodes()).div_ceil(4) * 4).max().unwrap_or(0);
         let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);

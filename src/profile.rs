@@ -344,15 +344,14 @@ mod simd {
         if avx2_fma() {
             assert!(t.iter().all(|(a, x)| a.len() >= n * n && x.len() >= n) && y.len() >= n);
             // SAFETY: the CPU has the features; the sizes are asserted.
-            unsafe { dense_rows_avx::<3, _>(n, t, &mut |i, v| y[i] += c * v) };
+            unsafe { dense_rows_avx::<3>(n, t, c, y) };
             return true;
         }
         let _ = (n, t, c, y);
         false
     }
 
-    /// xᵀ A y for a full n × n row-major A by the same kernel as `dense_mul_add3`; none without the
-    /// features.
+    /// xᵀ A y for a full n × n row-major A (`dense_quads`); none without the features.
     pub fn dense_quad(n: usize, a: &[f64], x: &[f64], y: &[f64]) -> Option<f64> {
         dense_quads::<1>(n, [a], x, y).map(|q| q[0])
     }
@@ -371,66 +370,91 @@ mod simd {
         None
     }
 
-    /// `dense_quads`: four rows at a time, the row sums of each A_t reduced and weighted by x. (One
-    /// kernel with `dense_rows_avx`, a set of lanes per term, cost 4 % more of the whole scene: the
-    /// products sum their terms in the lanes, the forms share each chunk of y.)
+    /// `dense_quads` as (Σ_i x_i A_t[i, :]) · y: the rows of each A_t, weighted by x, summed into
+    /// registers over a block of 16 columns, then the block's lanes weighted by y and reduced once.
+    /// (Row by row, (A_t y)_i weighted by x_i, each row's lanes were reduced on their own: half of
+    /// the kernel's instructions at n = 15, 18.)
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn dense_quads_avx<const T: usize>(n: usize, a: [&[f64]; T], x: &[f64], y: &[f64]) -> [f64; T] {
-        use std::arch::x86_64::*;
-        let full = n / 4 * 4;
-        let tail = n - full;
-        let mask = _mm256_setr_epi64x(if tail > 0 { -1 } else { 0 }, if tail > 1 { -1 } else { 0 }, if tail > 2 { -1 } else { 0 }, 0);
         let mut out = [0.0; T];
-        let mut i = 0;
-        while i < n {
-            let r = (n - i).min(4);
-            let mut acc = [[_mm256_setzero_pd(); 4]; T];
-            // SAFETY (all pointer reads): rows i + k.min(r − 1) < n of n entries each, chunks below
-            // `full`, the masked chunk's lanes below n.
-            let rows: [[*const f64; 4]; T] = std::array::from_fn(|t| std::array::from_fn(|k| unsafe { a[t].as_ptr().add((i + k.min(r - 1)) * n) }));
-            let mut q = 0;
-            while q < full {
-                let yv = unsafe { _mm256_loadu_pd(y.as_ptr().add(q)) };
-                for t in 0..T {
-                    for k in 0..4 {
-                        acc[t][k] = _mm256_fmadd_pd(unsafe { _mm256_loadu_pd(rows[t][k].add(q)) }, yv, acc[t][k]);
-                    }
+        let mut c0 = 0;
+        while c0 < n {
+            let w = (n - c0).min(16);
+            // SAFETY (the blocks): columns c0 .. c0 + w < n of every row, as `quads_block` needs.
+            let q = unsafe {
+                match (w.div_ceil(4), w % 4 != 0) {
+                    (4, false) => quads_block::<T, 4, false>(n, a, x, y, c0),
+                    (4, true) => quads_block::<T, 4, true>(n, a, x, y, c0),
+                    (3, false) => quads_block::<T, 3, false>(n, a, x, y, c0),
+                    (3, true) => quads_block::<T, 3, true>(n, a, x, y, c0),
+                    (2, false) => quads_block::<T, 2, false>(n, a, x, y, c0),
+                    (2, true) => quads_block::<T, 2, true>(n, a, x, y, c0),
+                    (1, false) => quads_block::<T, 1, false>(n, a, x, y, c0),
+                    _ => quads_block::<T, 1, true>(n, a, x, y, c0),
                 }
-                q += 4;
-            }
-            if tail > 0 {
-                let yv = unsafe { _mm256_maskload_pd(y.as_ptr().add(full), mask) };
-                for t in 0..T {
-                    for k in 0..4 {
-                        acc[t][k] = _mm256_fmadd_pd(unsafe { _mm256_maskload_pd(rows[t][k].add(full), mask) }, yv, acc[t][k]);
-                    }
-                }
-            }
+            };
             for t in 0..T {
-                for k in 0..r {
-                    let h = _mm_add_pd(_mm256_castpd256_pd128(acc[t][k]), _mm256_extractf128_pd::<1>(acc[t][k]));
-                    out[t] += x[i + k] * _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
-                }
+                out[t] += q[t];
             }
-            i += 4;
+            c0 += 16;
         }
         out
     }
 
-    /// emit(i, Σ_t (A_t x_t)_i) for the full row-major A_t: four rows at a time, each x_t chunk
-    /// loaded once for the four, the last n mod 4 columns by masked loads.
+    /// Σ_i x_i A_t[i, c0 .. c0 + w] · y[c0 .. c0 + w] for each t, w = 4 R columns, or 4 R − 4 + (n − c0)
+    /// mod 4 when `MASKED` (the last register then loads only the lanes below n).
     ///
     /// # Safety
-    /// The CPU must have AVX2 and FMA; every A_t holds n × n entries and every x_t n.
+    /// AVX2 and FMA; every A_t holds n × n entries, x and y n, and the block's columns are below n.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn dense_rows_avx<const T: usize, F: FnMut(usize, f64)>(n: usize, t: [(&[f64], &[f64]); T], emit: &mut F) {
+    #[inline]
+    unsafe fn quads_block<const T: usize, const R: usize, const MASKED: bool>(n: usize, a: [&[f64]; T], x: &[f64], y: &[f64], c0: usize) -> [f64; T] {
+        use std::arch::x86_64::*;
+        let tail = (n - c0) % 4;
+        let mask = _mm256_setr_epi64x(if tail > 0 { -1 } else { 0 }, if tail > 1 { -1 } else { 0 }, if tail > 2 { -1 } else { 0 }, 0);
+        // SAFETY (all reads): register r covers columns c0 + 4r .. c0 + 4r + 4, below n but for the
+        // masked last one, whose loaded lanes are below n.
+        let load = |p: *const f64, r: usize| unsafe { if MASKED && r == R - 1 { _mm256_maskload_pd(p.add(4 * r), mask) } else { _mm256_loadu_pd(p.add(4 * r)) } };
+        let mut acc = [[_mm256_setzero_pd(); R]; T];
+        for i in 0..n {
+            let xb = _mm256_set1_pd(x[i]);
+            for t in 0..T {
+                let row = unsafe { a[t].as_ptr().add(i * n + c0) };
+                for r in 0..R {
+                    acc[t][r] = _mm256_fmadd_pd(load(row, r), xb, acc[t][r]);
+                }
+            }
+        }
+        let yp = unsafe { y.as_ptr().add(c0) };
+        let mut out = [0.0; T];
+        for t in 0..T {
+            let mut s = _mm256_mul_pd(acc[t][0], load(yp, 0));
+            for r in 1..R {
+                s = _mm256_fmadd_pd(acc[t][r], load(yp, r), s);
+            }
+            let h = _mm_add_pd(_mm256_castpd256_pd128(s), _mm256_extractf128_pd::<1>(s));
+            out[t] = _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+        }
+        out
+    }
+
+    /// y += c Σ_t A_t x_t for the full row-major A_t: four rows at a time, each x_t chunk loaded once
+    /// for the four, the last n mod 4 columns by masked loads; the four rows' lanes are reduced
+    /// together (two horizontal adds and a swap of halves) and y updated by one vector FMA.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 and FMA; every A_t holds n × n entries, every x_t and y n.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn dense_rows_avx<const T: usize>(n: usize, t: [(&[f64], &[f64]); T], c: f64, y: &mut [f64]) {
         use std::arch::x86_64::*;
         let full = n / 4 * 4;
-        // Lanes 0 .. n mod 4 of the last chunk (a lane is loaded where its mask's top bit is set).
-        let tail = n - full;
-        let mask = _mm256_setr_epi64x(if tail > 0 { -1 } else { 0 }, if tail > 1 { -1 } else { 0 }, if tail > 2 { -1 } else { 0 }, 0);
+        // Lanes 0 .. k of a chunk (a lane is loaded where its mask's top bit is set).
+        let lanes = |k: usize| _mm256_setr_epi64x(if k > 0 { -1 } else { 0 }, if k > 1 { -1 } else { 0 }, if k > 2 { -1 } else { 0 }, if k > 3 { -1 } else { 0 });
+        let mask = lanes(n - full);
+        let cv = _mm256_set1_pd(c);
         let mut i = 0;
         while i < n {
             let r = (n - i).min(4);
@@ -447,16 +471,25 @@ mod simd {
                     }
                     q += 4;
                 }
-                if tail > 0 {
+                if full < n {
                     let xv = unsafe { _mm256_maskload_pd(x.as_ptr().add(full), mask) };
                     for k in 0..4 {
                         acc[k] = _mm256_fmadd_pd(unsafe { _mm256_maskload_pd(rows[k].add(full), mask) }, xv, acc[k]);
                     }
                 }
             }
-            for k in 0..r {
-                let h = _mm_add_pd(_mm256_castpd256_pd128(acc[k]), _mm256_extractf128_pd::<1>(acc[k]));
-                emit(i + k, _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h))));
+            // [a0+a1, b0+b1, a2+a3, b2+b3] and the same for rows c, d; then the halves crossed and added.
+            let (h01, h23) = (_mm256_hadd_pd(acc[0], acc[1]), _mm256_hadd_pd(acc[2], acc[3]));
+            let sums = _mm256_add_pd(_mm256_permute2f128_pd::<0x20>(h01, h23), _mm256_permute2f128_pd::<0x31>(h01, h23));
+            // SAFETY: rows i .. i + r of y, r < 4 by a masked load and store.
+            unsafe {
+                let yp = y.as_mut_ptr().add(i);
+                if r == 4 {
+                    _mm256_storeu_pd(yp, _mm256_fmadd_pd(cv, sums, _mm256_loadu_pd(yp)));
+                } else {
+                    let m = lanes(r);
+                    _mm256_maskstore_pd(yp, m, _mm256_fmadd_pd(cv, sums, _mm256_maskload_pd(yp, m)));
+                }
             }
             i += 4;
         }
@@ -501,7 +534,7 @@ mod simd {
         /// four rows left.
         #[test]
         fn dense_kernel_agrees_with_plain_sums() {
-            for n in [1, 2, 3, 4, 5, 6, 7, 13, 15, 18] {
+            for n in [1, 2, 3, 4, 5, 6, 7, 13, 15, 16, 17, 18, 20, 33, 35] {
                 let vals: Vec<Vec<f64>> = (0..3).map(|t| (0..n * n).map(|k| ((k * 7 + t * 3) % 13) as f64 - 6.0).collect()).collect();
                 let xs: Vec<Vec<f64>> = (0..3).map(|t| (0..n).map(|j| (j as f64 + t as f64).sin()).collect()).collect();
                 let t = [(&vals[0][..], &xs[0][..]), (&vals[1][..], &xs[1][..]), (&vals[2][..], &xs[2][..])];

@@ -7,6 +7,7 @@
 
 use crate::beam::element::{self, GAUSS5};
 use crate::beam::table::BladeTable;
+use crate::dense::PaddedMat;
 use crate::profile::ProfileMatrix;
 use nalgebra::{Matrix3, Vector3};
 
@@ -136,6 +137,8 @@ pub struct Substructure {
     pub tors: Vec<f64>,
     /// ∫ ρ(I1'+I2') dx3.
     pub tors_total: f64,
+    /// m0, sv and tors as the rows of one matrix (`stack_moment_rows`), for `moments`.
+    pub moment_rows: PaddedMat,
     /// ∫ μ, ∫ μ s3, ∫ μ s3².
     pub mass_total: f64,
     pub first_moment: f64,
@@ -251,6 +254,7 @@ impl Substructure {
         }
         let mut c0 = z();
         c0.axpy(damping, &ke);
+        let moment_rows = Substructure::stack_moment_rows(&m0, &sv, &tors);
         Substructure {
             n,
             length: elements as f64 * le,
@@ -264,6 +268,7 @@ impl Substructure {
             s_skew,
             m0,
             sv,
+            moment_rows,
             tors,
             tors_total,
             mass_total,
@@ -366,9 +371,20 @@ impl Substructure {
         Vector3::new(dot(&self.m0[0], y), dot(&self.m0[1], y), self.first_moment + dot(&self.m0[2], y))
     }
 
+    /// [m0; sv; tors] stacked, 7 × n (`moment_rows`): the linear moments of a state are then one
+    /// product with two columns, y and ẏ, instead of 13 dot products.
+    pub fn stack_moment_rows(m0: &[Vec<f64>; 3], sv: &[Vec<f64>; 3], tors: &[f64]) -> PaddedMat {
+        let rows: Vec<&[f64]> = m0.iter().chain(sv.iter()).map(|v| &v[..]).chain(std::iter::once(tors)).collect();
+        PaddedMat::from_faer(faer::Mat::from_fn(rows.len(), tors.len(), |i, j| rows[i][j]).as_ref())
+    }
+
     /// The mass integrals of a state (y, ẏ) that kinetic energy and momenta are formed from.
     pub fn moments(&self, y: &[f64], yd: &[f64]) -> Moments {
-        let m3 = |v: &[Vec<f64>; 3], x: &[f64]| Vector3::new(dot(&v[0], x), dot(&v[1], x), dot(&v[2], x));
+        // Rows 0-2 m0, 3-5 sv, 6 tors, for y (column 0) and ẏ (column 1), `ld` = 8 apart.
+        let mut lin = [0.0; 16];
+        let ld = self.moment_rows.ld();
+        self.moment_rows.mul_cols([y, yd], &mut lin[..2 * ld]);
+        let v3 = |i: usize| Vector3::new(lin[i], lin[i + 1], lin[i + 2]);
         let mut q = Matrix3::zeros();
         let diag = ProfileMatrix::quads3([&self.s_diag[0], &self.s_diag[1], &self.s_diag[2]], y, y);
         let sym = ProfileMatrix::quads3([&self.s_sym[0], &self.s_sym[1], &self.s_sym[2]], y, y);
@@ -381,13 +397,13 @@ impl Substructure {
             q[(r, p)] = v;
         }
         Moments {
-            mx: self.first_moment_vec(y),
-            mud: m3(&self.m0, yd),
-            svy: m3(&self.sv, y),
-            svyd: m3(&self.sv, yd),
+            mx: v3(0) + Vector3::new(0.0, 0.0, self.first_moment),
+            mud: v3(ld),
+            svy: v3(3),
+            svyd: v3(ld + 3),
             q,
             c: ProfileMatrix::quads3([&self.s_skew[0], &self.s_skew[1], &self.s_skew[2]], y, yd),
-            tors_yd: dot(&self.tors, yd),
+            tors_yd: lin[ld + 6],
             m_yd_yd: self.mass.quad(yd, yd),
         }
     }

@@ -223,3 +223,33 @@ fn projection_back_is_exact_in_the_span_and_at_the_joined_nodes() {
         assert!(rem.norm_l2() / scale < 1e-9, "{iface:?}: not M-orthogonal: {}", rem.norm_l2() / scale);
     }
 }
+
+#[test]
+fn reduced_moments_are_the_fe_moments_of_the_recovered_state() {
+    // The outputs' mass integrals of a reduced body (projected matrices, dense kernels) against the
+    // FE body's (banded kernels) at y = A w, ẏ = A ẇ: the projection is exact for a state in the span.
+    let fe = inner_fe();
+    for (iface, modes) in [(Interface::FixedFixed, 3), (Interface::FixedFree, 9)] {
+        let b = cms::basis(&fe, &spec(iface, ModeSelection::Count(modes)), false).unwrap();
+        let a = b.a.clone();
+        let red = cms::reduce(&fe, b);
+        let w: Vec<f64> = (0..red.n).map(|j| 0.02 * ((j * 7 % 11) as f64 - 5.0)).collect();
+        let wd: Vec<f64> = (0..red.n).map(|j| 0.3 * ((j * 5 % 13) as f64 - 6.0)).collect();
+        let (y, yd) = (red.to_fe(&w), red.to_fe(&wd));
+        assert_eq!(y.len(), a.nrows());
+        let (mr, mf) = (red.moments(&w, &wd), fe.moments(&y, &yd));
+        let close = |what: &str, r: &[f64], f: &[f64]| {
+            let scale = f.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(1e-300);
+            for (x, z) in r.iter().zip(f) {
+                assert!((x - z).abs() <= 1e-10 * scale, "{iface:?} {what}: reduced {r:?} against FE {f:?}");
+            }
+        };
+        close("mx", mr.mx.as_slice(), mf.mx.as_slice());
+        close("mud", mr.mud.as_slice(), mf.mud.as_slice());
+        close("svy", mr.svy.as_slice(), mf.svy.as_slice());
+        close("svyd", mr.svyd.as_slice(), mf.svyd.as_slice());
+        close("q", mr.q.as_slice(), mf.q.as_slice());
+        close("c", &mr.c, &mf.c);
+        close("tors_yd and m_yd_yd", &[mr.tors_yd, mr.m_yd_yd], &[mf.tors_yd, mf.m_yd_yd]);
+    }
+}

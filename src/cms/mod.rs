@@ -655,6 +655,9 @@ pub fn project_observer(o: &Observer, a: &Mat<f64>) -> Observer {
 /// a time step costs only in the reduced size. The damping projection is c = Aᵀ C0 A.
 pub fn reduce(fe: &Substructure, basis: Basis) -> Substructure {
     let a = &basis.a;
+    let m0 = std::array::from_fn(|p| project_vec(&fe.m0[p], a));
+    let sv = std::array::from_fn(|p| project_vec(&fe.sv[p], a));
+    let tors = project_vec(&fe.tors, a);
     Substructure {
         n: a.ncols(),
         length: fe.length,
@@ -666,9 +669,10 @@ pub fn reduce(fe: &Substructure, basis: Basis) -> Substructure {
         s_diag: std::array::from_fn(|p| project(&fe.s_diag[p], a)),
         s_sym: std::array::from_fn(|p| project(&fe.s_sym[p], a)),
         s_skew: std::array::from_fn(|p| project(&fe.s_skew[p], a)),
-        m0: std::array::from_fn(|p| project_vec(&fe.m0[p], a)),
-        sv: std::array::from_fn(|p| project_vec(&fe.sv[p], a)),
-        tors: project_vec(&fe.tors, a),
+        moment_rows: Substructure::stack_moment_rows(&m0, &sv, &tors),
+        m0,
+        sv,
+        tors,
         tors_total: fe.tors_total,
         mass_total: fe.mass_total,
         first_moment: fe.first_moment,

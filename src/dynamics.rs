@@ -523,8 +523,14 @@ impl System {
             Some(p) => p.at(s.t),
             None => (Vector3::zeros(), Vector3::zeros()),
         };
-        let m = self.motion(lp.body, &lp.observer, lp.s3, s);
-        (fr.point_kinematics(&m).0, fr.r * local + fixed + s.f_ext)
+        (self.point_position(lp.body, &lp.observer, lp.s3, s), fr.r * local + fixed + s.f_ext)
+    }
+
+    /// Fixed-frame position x̄_c + R (s + u) of a body point read through an observer (`point_kinematics`'
+    /// p, without the rates it does not need).
+    pub fn point_position(&self, body: usize, o: &Observer, s3: f64, s: &State) -> Vector3<f64> {
+        let f = &s.frames[body];
+        f.xc + f.r * (Vector3::new(0.0, 0.0, s3) + o.displacement(self.model.body_slice(body, &s.z)))
     }
 
     /// Power of the external loads and of structural damping at a state.

@@ -532,8 +532,7 @@ impl Scene {
         let nb = m.bodies.len();
         let last = nb - 1;
         let lb = &m.bodies[last];
-        let tip_m = self.sys.motion(last, &lb.node_b, lb.length, s);
-        let (tip, _, _) = s.frames[last].point_kinematics(&tip_m);
+        let tip = self.sys.point_position(last, &lb.node_b, lb.length, s);
         let b0 = &m.bodies[0];
         let root_m = self.sys.motion(0, &b0.node_a, 0.0, s);
         let (root_p, _, _) = s.frames[0].point_kinematics(&root_m);

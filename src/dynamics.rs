@@ -831,10 +831,11 @@ impl System {
     /// Frame gap of body k: max(|u_A|, |u_B⊥|, |φ̄3| L_k), m.
     fn gap(&self, k: usize, z: &[f64]) -> f64 {
         let b = &self.model.bodies[k];
-        let a = self.model.node_values(End { body: k, at_b: false }, z);
-        let bb = self.model.node_values(End { body: k, at_b: true }, z);
-        let perp = (bb.u[0].powi(2) + bb.u[1].powi(2)).sqrt();
-        a.u.norm().max(perp).max(0.5 * (a.phi[2] + bb.phi[2]).abs() * b.length)
+        let y = self.model.body_slice(k, z);
+        // The seven rows it needs (not all twelve of both nodes: node B of the outer body is the tip,
+        // whose rows are full for a reduced body).
+        let perp = b.node_b.value(0, y).hypot(b.node_b.value(1, y));
+        b.node_a.displacement(y).norm().max(perp).max(0.5 * (b.node_a.value(5, y) + b.node_b.value(5, y)).abs() * b.length)
     }
 
     /// Updates the frame of body k from its boundary nodes (Eqs. 41-54) and re-expresses the body's

@@ -334,6 +334,15 @@ impl Scene {
 
     /// Every input finite; no force at a station index beyond `load_stations` (it would act nowhere).
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), SolverError> {
+        // The usual case at once: every input finite, no hub turn with a hub inertia, no load at a
+        // station the scene lacks; else the checks below name the input.
+        let scalars = [inputs.root_torque, inputs.rotor_speed_in, inputs.pitch];
+        let finite = inputs.f_ext.iter().chain(&inputs.hub_x).chain(&inputs.hub_theta).chain(&scalars).all(|v| v.is_finite());
+        let used = self.sys.stations.len();
+        let stations_ok = inputs.f_station.iter().enumerate().all(|(i, f)| f.iter().all(|v| v.is_finite() && (i < used || *v == 0.0)));
+        if finite && stations_ok && (self.cfg.hub_inertia == 0.0 || inputs.hub_theta.iter().all(|v| *v == 0.0)) {
+            return Ok(());
+        }
         let hub = [("hub.x1", inputs.hub_x[0]), ("hub.x2", inputs.hub_x[1]), ("hub.x3", inputs.hub_x[2]), ("hub.theta1", inputs.hub_theta[0]), ("hub.theta2", inputs.hub_theta[1]), ("hub.theta3", inputs.hub_theta[2])];
         for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in), ("pitch", inputs.pitch)].into_iter().chain(hub) {
             if !v.is_finite() {
@@ -512,8 +521,7 @@ impl Scene {
     /// Root node triad R* = R exp(φ̃_A) of the innermost substructure.
     fn root_triad(&self, s: &State) -> nalgebra::Matrix3<f64> {
         let b = &self.sys.model.bodies[0];
-        let m = self.sys.motion(0, &b.node_a, 0.0, s);
-        s.frames[0].point_rotation(&m).0
+        s.frames[0].r * rodrigues(&b.node_a.rotation(self.sys.model.body_slice(0, &s.z)))
     }
 
     fn update_azimuth(&self, s: &mut State) {

@@ -4,25 +4,28 @@
 use crate::substructure::skew;
 use nalgebra::{Matrix3, Vector3};
 
-/// Rotation tensor of the pseudovector θ by the Rodrigues formula (Eq. 3).
+/// Rotation tensor of the pseudovector θ by the Rodrigues formula (Eq. 3),
+/// R = I + (sin t / t) θ̃ + ((1 − cos t) / t²) θ̃² with t = |θ|, written out entry by entry through
+/// θ̃² = θθᵀ − t² I.
 pub fn rodrigues(theta: &Vector3<f64>) -> Matrix3<f64> {
-    let t = theta.norm();
-    if t < 1e-300 {
-        return Matrix3::identity();
-    }
-    if t <= 0.1 {
-        // R = I + (sin t / t) θ̃ + ((1 − cos t) / t²) θ̃², both coefficients by their Taylor series in
-        // t² to t⁸ (the first terms left out are below 3e-18 at t = 0.1): the node rotations the
-        // constraint rows read are this small, and libm's sin_cos was 3 % of a reduced step.
-        let t2 = t * t;
+    let t2 = theta.norm_squared();
+    let (a, b) = if t2 <= 0.01 {
+        // Both coefficients by their Taylor series in t² to t⁸ (the first terms left out are below
+        // 3e-18 at t = 0.1), with no division at t = 0: the node rotations the constraint rows read
+        // are this small, and libm's sin_cos was 3 % of a reduced step.
         let a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
         let b = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
-        let w = skew(theta);
-        return Matrix3::identity() + w * a + w * w * b;
-    }
-    let n = theta / t;
-    let (s, c) = t.sin_cos();
-    Matrix3::identity() * c + n * n.transpose() * (1.0 - c) + skew(&n) * s
+        (a, b)
+    } else {
+        let t = t2.sqrt();
+        let (s, c) = t.sin_cos();
+        (s / t, (1.0 - c) / t2)
+    };
+    let (x, y, z) = (theta[0], theta[1], theta[2]);
+    let d = 1.0 - b * t2;
+    let (bxy, bxz, byz) = (b * x * y, b * x * z, b * y * z);
+    let (ax, ay, az) = (a * x, a * y, a * z);
+    Matrix3::new(d + b * x * x, bxy - az, bxz + ay, bxy + az, d + b * y * y, byz - ax, bxz - ay, byz + ax, d + b * z * z)
 }
 
 /// Pseudovector θ of a rotation tensor, |θ| ≤ π, through the quaternion of Spurrier's algorithm
@@ -294,9 +297,9 @@ mod tests {
         }
     }
 
-    /// The small-angle series branch against the closed form the function uses above t = 0.1, from
-    /// 1e-8 to the branch limit and just above it: within 2e-16 entry by entry, and orthogonal to
-    /// round-off.
+    /// Both branches (the small-angle series up to t = 0.1, sin and cos above) against the closed form
+    /// I cos t + n nᵀ (1 − cos t) + ñ sin t, from 1e-8 to the branch limit, just above it and up to
+    /// nearly π: within 2e-16 entry by entry (4e-16 above 1 rad), and orthogonal to round-off.
     #[test]
     fn rodrigues_series_equals_the_closed_form() {
         let closed = |th: &Vector3<f64>| {
@@ -306,10 +309,11 @@ mod tests {
             Matrix3::identity() * c + n * n.transpose() * (1.0 - c) + skew(&n) * s
         };
         let dir = Vector3::new(0.3, -0.5, 0.81).normalize();
-        for t in [1e-8, 1e-5, 1e-3, 0.01, 0.05, 0.0999, 0.1, 0.1001] {
+        for t in [1e-8, 1e-5, 1e-3, 0.01, 0.05, 0.0999, 0.1, 0.1001, 0.5, 1.0, 2.0, 3.1] {
             let th = dir * t;
             let (r, want) = (rodrigues(&th), closed(&th));
-            assert!((r - want).abs().max() <= 2e-16, "t = {t}: {}", (r - want).abs().max());
+            let tol = if t > 1.0 { 4e-16 } else { 2e-16 };
+            assert!((r - want).abs().max() <= tol, "t = {t}: {}", (r - want).abs().max());
             assert!((r.transpose() * r - Matrix3::identity()).abs().max() <= 4e-16, "t = {t}: not orthogonal");
         }
     }

@@ -39,6 +39,11 @@ impl Observer {
     #[inline]
     pub fn value(&self, r: usize, x: &[f64]) -> f64 {
         let (lo, v) = &self.runs[r];
+        // A boundary node's rows are single entries (its own DOF, or a boundary coordinate of a
+        // reduced body), read at once rather than through `dot`'s partial sums.
+        if let [c] = v[..] {
+            return c * x[*lo];
+        }
         dot(v, &x[*lo..*lo + v.len()])
     }
     pub fn displacement(&self, x: &[f64]) -> Vector3<f64> {

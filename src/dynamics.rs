@@ -292,10 +292,13 @@ fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
 /// contraction shows it has drifted: with the constraint rows in body axes (`assembly::Row`) it
 /// changes by about 1e-7 per step in the Section 5 scene, and what drifts over many steps is ω in
 /// G, D and Kg. Measured over that scene (callgrind, 30 s, instructions in the step): 0.25 (the
-/// earlier in-step value) let the stale K̂ contract by 0.05-0.2 per iteration; 0.05 costs 473 M for
-/// the 33-DOF model (624 M refactorizing every step; 0.01: 490 M) and 1293 M for the full model
-/// (2061 M; 0.01: 1275 M).
-pub const REFACTOR_CONTRACTION: f64 = 0.05;
+/// earlier in-step value) let the stale K̂ contract by 0.05-0.2 per iteration; 0.05 then cost 473 M
+/// for the 33-DOF model (624 M refactorizing every step; 0.01: 490 M) and 1293 M for the full model
+/// (2061 M; 0.01: 1275 M). With the iterations cheaper since, 0.01 is the cheaper for every model:
+/// 33-DOF 116.3 M -> 114.4 M (3610 -> 3475 iterations, the spin-up's third ones), fixed-free
+/// 121.2 -> 118.8 M, full 392 -> 386 M, at 2 x 40 elements 144 -> 142 M reduced and 1189 -> 1164 M
+/// full. (0.005 and 0.002 make the same decisions as 0.01 there.)
+pub const REFACTOR_CONTRACTION: f64 = 0.01;
 
 /// The K̂ source (`KSource`) the work storage holds factorized, if `valid`; the storage is kept when
 /// it is invalidated, so that recording the next source allocates nothing. A clone holds none

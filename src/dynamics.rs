@@ -371,6 +371,8 @@ pub struct System {
     /// A reduced body's A and P for its frame updates through the FE nodes, when it has no
     /// `reexpress` operators.
     nodal: Vec<Option<crate::cms::nodal::NodalRoute>>,
+    /// Reference positions s3 of each body's FE nodes, for its frame updates.
+    node_s3: Vec<Vec<f64>>,
     /// Whether a body has structural damping (C0 ≠ 0; the Section 5 scene has none).
     damped: Vec<bool>,
     /// Work storage of `update_frame`: FE nodal (z, ż, z̈) and their re-expression (column-major,
@@ -392,15 +394,16 @@ impl System {
         // through the FE nodes (`cms::reexpress`): about 45 n² against 36 n per node, measured
         // (callgrind, Section 5) 20 k against 14 k instructions per update at 11 nodes and n = 15, 18.
         // Otherwise (and for a reduced body only) through its FE nodes (`cms::nodal`).
+        let node_s3: Vec<Vec<f64>> = model.bodies.iter().map(|b| (0..b.mesh.nodes()).map(|j| b.mesh.node_s3(j)).collect()).collect();
         let (reexpress, nodal): (Vec<_>, Vec<_>) = model
             .bodies
             .iter()
-            .map(|b| {
-                let node_s3: Vec<f64> = (0..b.mesh.nodes()).map(|j| b.mesh.node_s3(j)).collect();
+            .zip(&node_s3)
+            .map(|(b, node_s3)| {
                 let own = settings.reduced_frame_updates.unwrap_or(b.mesh.nodes() > b.n);
                 match &b.basis {
-                    Some(basis) if own => (Some(crate::cms::reexpress::Reexpression::new(&basis.a, &basis.projector, &node_s3)), None),
-                    Some(basis) => (None, Some(crate::cms::nodal::NodalRoute::new(basis, &node_s3))),
+                    Some(basis) if own => (Some(crate::cms::reexpress::Reexpression::new(&basis.a, &basis.projector, node_s3)), None),
+                    Some(basis) => (None, Some(crate::cms::nodal::NodalRoute::new(basis, node_s3))),
                     None => (None, None),
                 }
             })
@@ -411,7 +414,7 @@ impl System {
         let (fe_work, fe_out, red_work) = (vec![0.0; 3 * nf], vec![0.0; 3 * nf], vec![0.0; 3 * nr]);
         let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, nodal, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
         sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
         sys
@@ -893,22 +896,17 @@ impl System {
         {
             let (o0, rest) = fe_out.split_at_mut(ldo);
             let (o1, o2) = rest.split_at_mut(ldo);
-            let put = |o: &mut [f64], i: usize, v: Vector3<f64>| o[i..i + 3].copy_from_slice(v.as_slice());
-            for j in 0..nodes {
-                let (i, s3) = (6 * j, b.mesh.node_s3(j));
-                let (u, ud, udd) = (v3(y[0], i), v3(y[1], i), v3(y[2], i));
-                let (phid, phidd) = (v3(y[1], i + 3), v3(y[2], i + 3));
-                // `RatesMap::apply` at the node, x = s + u with s = s3 e3; and u' = u − shift − Δθ × s,
-                // φ' = φ − Δθ.
-                let x = Vector3::new(u[0], u[1], u[2] + s3);
-                if nodal_z {
+            // `RatesMap::apply` at every node, x = s + u with s = s3 e3; and u' = u − shift − Δθ × s,
+            // φ' = φ − Δθ.
+            let node_s3 = &self.node_s3[k];
+            map.apply_nodes(node_s3, y, [o1, o2]);
+            if nodal_z {
+                let put = |o: &mut [f64], i: usize, v: Vector3<f64>| o[i..i + 3].copy_from_slice(v.as_slice());
+                for (j, s3) in node_s3.iter().enumerate() {
+                    let (i, u) = (6 * j, v3(y[0], 6 * j));
                     put(o0, i, Vector3::new(u[0] - shift[0] - dtheta[1] * s3, u[1] - shift[1] + dtheta[0] * s3, u[2] - shift[2]));
                     put(o0, i + 3, v3(y[0], i + 3) - dtheta);
                 }
-                put(o1, i, map.cv + map.bx * x + map.q * ud);
-                put(o2, i, map.ca + map.cx * x + 2.0 * (map.bx * ud) + map.q * udd);
-                put(o1, i + 3, map.cp + map.q * phid);
-                put(o2, i + 3, map.cpp + map.bx * phid + map.q * phidd);
             }
         }
         // Back to the body's coordinates; for a reduced body the M-orthogonal projection that keeps the

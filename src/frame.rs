@@ -109,6 +109,69 @@ impl RatesMap {
         let phidd2 = self.cpp + self.bx * m.phid + self.q * m.phidd;
         [xd2, xdd2, phid2, phidd2]
     }
+
+    /// `apply` at every node of a body, in place of a loop over nodes: node j's displacement at
+    /// y[0][6j..6j + 3], its rates (u̇, φ̇) and accelerations (ü, φ̈) at 6j..6j + 6 of y[1] and y[2], its
+    /// reference position s3[j] e3; (ẏ', ÿ') go to the same places of out[0] and out[1].
+    ///
+    /// # Panics
+    /// If a column holds fewer than 6 s3.len() entries.
+    pub fn apply_nodes(&self, s3: &[f64], y: [&[f64]; 3], out: [&mut [f64]; 2]) {
+        let nf = 6 * s3.len();
+        assert!(y.iter().all(|c| c.len() >= nf) && out.iter().all(|c| c.len() >= nf));
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the features; the sizes are asserted.
+            return unsafe { self.apply_nodes_avx(s3, y, out) };
+        }
+        let [o1, o2] = out;
+        let v3 = |c: &[f64], i: usize| Vector3::new(c[i], c[i + 1], c[i + 2]);
+        for (j, s) in s3.iter().enumerate() {
+            let i = 6 * j;
+            let m = NodeMotion { x: v3(y[0], i) + Vector3::new(0.0, 0.0, *s), xd: v3(y[1], i), xdd: v3(y[2], i), phi: Vector3::zeros(), phid: v3(y[1], i + 3), phidd: v3(y[2], i + 3) };
+            let [xd, xdd, phid, phidd] = self.apply(&m);
+            o1[i..i + 3].copy_from_slice(xd.as_slice());
+            o1[i + 3..i + 6].copy_from_slice(phid.as_slice());
+            o2[i..i + 3].copy_from_slice(xdd.as_slice());
+            o2[i + 3..i + 6].copy_from_slice(phidd.as_slice());
+        }
+    }
+
+    /// `apply_nodes` in AVX2 + FMA: each 3 × 3 matrix as three column registers (lane 3 zero), each
+    /// product as three FMAs with the broadcast entries of the vector, three lanes stored masked.
+    /// (The scalar loop took 245 instructions a node, 2.7 k a frame update of a reduced body.)
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn apply_nodes_avx(&self, s3: &[f64], y: [&[f64]; 3], out: [&mut [f64]; 2]) {
+        use std::arch::x86_64::*;
+        let vec = |v: &Vector3<f64>| _mm256_setr_pd(v[0], v[1], v[2], 0.0);
+        let cols = |m: &Matrix3<f64>, f: f64| -> [__m256d; 3] { std::array::from_fn(|c| _mm256_setr_pd(f * m[(0, c)], f * m[(1, c)], f * m[(2, c)], 0.0)) };
+        let (q, bx, bx2, cx) = (cols(&self.q, 1.0), cols(&self.bx, 1.0), cols(&self.bx, 2.0), cols(&self.cx, 1.0));
+        let (cv, ca, cp, cpp) = (vec(&self.cv), vec(&self.ca), vec(&self.cp), vec(&self.cpp));
+        let mask = _mm256_setr_epi64x(-1, -1, -1, 0);
+        // acc + m v, v read at p (three entries), plus `add` to its third.
+        let mv = |acc: __m256d, m: &[__m256d; 3], p: *const f64, add: f64| unsafe {
+            let acc = _mm256_fmadd_pd(m[0], _mm256_broadcast_sd(&*p), acc);
+            let acc = _mm256_fmadd_pd(m[1], _mm256_broadcast_sd(&*p.add(1)), acc);
+            _mm256_fmadd_pd(m[2], _mm256_set1_pd(*p.add(2) + add), acc)
+        };
+        let [o1, o2] = out;
+        for (j, s) in s3.iter().enumerate() {
+            // SAFETY (all accesses): entries 6j .. 6j + 6 < 6 s3.len(), within every column (asserted).
+            unsafe {
+                let i = 6 * j;
+                let (u, ud, udd) = (y[0].as_ptr().add(i), y[1].as_ptr().add(i), y[2].as_ptr().add(i));
+                let xd = mv(mv(cv, &bx, u, *s), &q, ud, 0.0);
+                let xdd = mv(mv(mv(ca, &cx, u, *s), &bx2, ud, 0.0), &q, udd, 0.0);
+                let phid = mv(cp, &q, ud.add(3), 0.0);
+                let phidd = mv(mv(cpp, &bx, ud.add(3), 0.0), &q, udd.add(3), 0.0);
+                _mm256_maskstore_pd(o1.as_mut_ptr().add(i), mask, xd);
+                _mm256_maskstore_pd(o1.as_mut_ptr().add(i + 3), mask, phid);
+                _mm256_maskstore_pd(o2.as_mut_ptr().add(i), mask, xdd);
+                _mm256_maskstore_pd(o2.as_mut_ptr().add(i + 3), mask, phidd);
+            }
+        }
+    }
 }
 
 /// Where an updated frame takes its origin acceleration a_c and angular acceleration α from. The
@@ -280,6 +343,29 @@ impl Frame {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `apply_nodes` (the AVX kernel where the CPU has it) against `apply` node by node.
+    #[test]
+    fn apply_nodes_equals_apply_at_every_node() {
+        let old = Frame { xc: Vector3::new(0.1, -0.2, 0.3), vc: Vector3::new(1.0, 2.0, -0.5), ac: Vector3::new(-3.0, 0.4, 2.0), r: rodrigues(&Vector3::new(0.3, -0.2, 0.5)), omega: Vector3::new(1.6, 0.1, -0.2), alpha: Vector3::new(0.2, -0.3, 0.05) };
+        let new = Frame { xc: Vector3::new(0.12, -0.19, 0.31), vc: Vector3::new(1.1, 1.9, -0.4), ac: Vector3::new(-2.9, 0.5, 2.1), r: rodrigues(&Vector3::new(0.31, -0.18, 0.52)), omega: Vector3::new(1.62, 0.12, -0.21), alpha: Vector3::new(0.21, -0.29, 0.06) };
+        let map = old.rates_map(&new);
+        let s3: Vec<f64> = (0..7).map(|j| 2.24 * j as f64).collect();
+        let nf = 6 * s3.len();
+        let col = |k: usize| -> Vec<f64> { (0..nf).map(|i| ((i * 7 + k * 3) % 11) as f64 * 0.01 - 0.05).collect() };
+        let y = [col(0), col(1), col(2)];
+        let (mut o1, mut o2) = (vec![f64::NAN; nf], vec![f64::NAN; nf]);
+        map.apply_nodes(&s3, [&y[0], &y[1], &y[2]], [&mut o1, &mut o2]);
+        let v3 = |c: &[f64], i: usize| Vector3::new(c[i], c[i + 1], c[i + 2]);
+        for (j, s) in s3.iter().enumerate() {
+            let i = 6 * j;
+            let m = NodeMotion { x: v3(&y[0], i) + Vector3::new(0.0, 0.0, *s), xd: v3(&y[1], i), xdd: v3(&y[2], i), phi: Vector3::zeros(), phid: v3(&y[1], i + 3), phidd: v3(&y[2], i + 3) };
+            let want = map.apply(&m);
+            for (got, w) in [v3(&o1, i), v3(&o2, i), v3(&o1, i + 3), v3(&o2, i + 3)].iter().zip(want) {
+                assert!((got - w).norm() <= 1e-13 * (1.0 + w.norm()), "node {j}: {got} against {w}");
+            }
+        }
+    }
 
     #[test]
     fn rates_map_equals_fixed_frame_kinematics_and_back() {

@@ -17,15 +17,15 @@ fn run(cfg: &SceneConfig) -> Result<f64, String> {
     Ok(t.elapsed().as_secs_f64())
 }
 
-fn median(cfg: &SceneConfig, n: usize) -> Result<f64, String> {
-    let mut v = (0..n).map(|_| run(cfg)).collect::<Result<Vec<_>, _>>()?;
+fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
-    Ok(v[n / 2])
+    v[v.len() / 2]
 }
 
 fn main() {
     let full = SceneConfig::full_fe();
-    println!("Section 5 scene, 30 s, dt = 0.02 s, alpha = 0.08 (median of 11, one thread)");
+    const REPEATS: usize = 11;
+    println!("Section 5 scene, 30 s, dt = 0.02 s, alpha = 0.08 (median of {REPEATS}, one thread, the cases taken in turn)");
     println!("{:<58} {:>5} {:>9} {:>10} {:>9}", "model", "DOF", "wall s", "us/step", "x real");
     let cases: Vec<(String, SceneConfig)> = vec![
         ("full FE".into(), full.clone()),
@@ -38,11 +38,35 @@ fn main() {
         ("full FE, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..full.clone() }),
         ("fixed-fixed 3+12, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..SceneConfig::default() }),
     ];
-    for (name, cfg) in cases {
-        let dof = Scene::new(&cfg).map(|s| s.n_dof()).unwrap_or(0);
-        match median(&cfg, 11) {
-            Ok(t) => println!("{name:<58} {dof:>5} {t:>9.3} {:>10.1} {:>9.0}", t / 1500.0 * 1e6, 30.0 / t),
+    // Round by round, every case once per round: a slow spell of the machine then falls on every case
+    // alike instead of on the one running (this VM's speed drifts by tens of percent over minutes).
+    let mut times: Vec<Result<Vec<f64>, String>> = vec![Ok(Vec::new()); cases.len()];
+    for _ in 0..REPEATS {
+        for ((_, cfg), t) in cases.iter().zip(times.iter_mut()) {
+            if let Ok(v) = t {
+                match run(cfg) {
+                    Ok(x) => v.push(x),
+                    Err(e) => *t = Err(e),
+                }
+            }
+        }
+    }
+    for ((name, cfg), t) in cases.iter().zip(&times) {
+        let dof = Scene::new(cfg).map(|s| s.n_dof()).unwrap_or(0);
+        match t {
+            Ok(v) => {
+                let t = median(v.clone());
+                println!("{name:<58} {dof:>5} {t:>9.3} {:>10.1} {:>9.0}", t / 1500.0 * 1e6, 30.0 / t)
+            }
             Err(e) => println!("{name:<58} {dof:>5} failed: {e}"),
+        }
+    }
+    // Full over reduced, round by round (the two ran back to back in each round).
+    for (what, f, r) in [("2 x 10 (the paper's mesh)", 0, 1), ("2 x 40", 3, 4)] {
+        if let (Ok(tf), Ok(tr)) = (&times[f], &times[r]) {
+            let ratios: Vec<f64> = tf.iter().zip(tr).map(|(a, b)| a / b).collect();
+            let (lo, hi) = ratios.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), x| (l.min(*x), h.max(*x)));
+            println!("reduced (fixed-fixed) against full at {what}: {:.2}x faster (median of the rounds; {lo:.2}-{hi:.2})", median(ratios.clone()));
         }
     }
 }

@@ -294,11 +294,11 @@ fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
 /// G, D and Kg. Measured over that scene (callgrind, 30 s, instructions in the step): 0.25 (the
 /// earlier in-step value) let the stale K̂ contract by 0.05-0.2 per iteration; 0.05 then cost 473 M
 /// for the 33-DOF model (624 M refactorizing every step; 0.01: 490 M) and 1293 M for the full model
-/// (2061 M; 0.01: 1275 M). With the iterations cheaper since, 0.01 is the cheaper for every model:
-/// 33-DOF 116.3 M -> 114.4 M (3610 -> 3475 iterations, the spin-up's third ones), fixed-free
-/// 121.2 -> 118.8 M, full 392 -> 386 M, at 2 x 40 elements 144 -> 142 M reduced and 1189 -> 1164 M
-/// full. (0.005 and 0.002 make the same decisions as 0.01 there.)
-pub const REFACTOR_CONTRACTION: f64 = 0.01;
+/// (2061 M; 0.01: 1275 M). Measured again on 19 Dec with the cheaper iterations: 0.01 saves 1.6 % with
+/// frames updated every step (33-DOF 116.3 -> 114.4 M, full 392 -> 386 M) but nearly doubles the
+/// work with `frame_update_tol` = 1 mm (33-DOF 201 -> 381 M, full 609 -> 1160 M: fewer iterations,
+/// far more factorizations); 0.03 and 0.04 lie between. So it stays at 0.05.
+pub const REFACTOR_CONTRACTION: f64 = 0.05;
 
 /// The K̂ source (`KSource`) the work storage holds factorized, if `valid`; the storage is kept when
 /// it is invalidated, so that recording the next source allocates nothing. A clone holds none

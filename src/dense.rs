@@ -134,9 +134,10 @@ fn block<const FMA: bool, const C: usize, const Q: usize>(val: &[f64], ld: usize
 }
 
 /// out = A x for a column-major A with column stride `ld` (a multiple of four, the padding rows
-/// zero or finite) and x.len() columns; out holds ld entries. One column: blocks of 32 rows in eight
-/// registers, then of 4 (the dense K̂⁻¹ of a reduced model's solves, 44 × 44 in a stride of 48;
-/// faer's matrix-vector product took 2.7 k instructions there).
+/// zero or finite) and x.len() columns; out holds ld entries. One column: blocks of 48 rows in twelve
+/// registers, the rest in one block (the dense K̂⁻¹ of a reduced model's solves, 44 × 44 in a stride
+/// of 48, is one block: a solve 0.95 k instructions against 1.5 k in blocks of 32 and 4 rows, which
+/// broadcast every x_j once per block; faer's matrix-vector product took 2.7 k).
 ///
 /// # Panics
 /// If `val` holds fewer than x.len() columns or `out` fewer than ld entries.
@@ -145,15 +146,28 @@ pub fn gemv(val: &[f64], ld: usize, x: &[f64], out: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
         let mut r0 = 0;
-        while r0 + 32 <= ld {
-            // SAFETY: the CPU has the features; r0 + 32 ≤ ld and the sizes are asserted.
-            unsafe { gemv_block_avx::<8>(val, ld, r0, x, out) };
-            r0 += 32;
+        while r0 + 48 <= ld {
+            // SAFETY: the CPU has the features; r0 + 48 ≤ ld and the sizes are asserted.
+            unsafe { gemv_block_avx::<12>(val, ld, r0, x, out) };
+            r0 += 48;
         }
-        while r0 < ld {
-            // SAFETY: as above, r0 + 4 ≤ ld.
-            unsafe { gemv_block_avx::<1>(val, ld, r0, x, out) };
-            r0 += 4;
+        // The rest in one block where it fits (each block broadcasts every x_j once).
+        // SAFETY: as above, each block ends at or before ld.
+        unsafe {
+            match ld - r0 {
+                44 => gemv_block_avx::<11>(val, ld, r0, x, out),
+                40 => gemv_block_avx::<10>(val, ld, r0, x, out),
+                36 => gemv_block_avx::<9>(val, ld, r0, x, out),
+                32 => gemv_block_avx::<8>(val, ld, r0, x, out),
+                28 => gemv_block_avx::<7>(val, ld, r0, x, out),
+                24 => gemv_block_avx::<6>(val, ld, r0, x, out),
+                20 => gemv_block_avx::<5>(val, ld, r0, x, out),
+                16 => gemv_block_avx::<4>(val, ld, r0, x, out),
+                12 => gemv_block_avx::<3>(val, ld, r0, x, out),
+                8 => gemv_block_avx::<2>(val, ld, r0, x, out),
+                4 => gemv_block_avx::<1>(val, ld, r0, x, out),
+                _ => {}
+            }
         }
         return;
     }
@@ -302,7 +316,7 @@ mod tests {
     /// of 12) and both compilations.
     #[test]
     fn agrees_with_faer() {
-        for (rows, cols) in [(1, 1), (4, 3), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2), (44, 44), (70, 9)] {
+        for (rows, cols) in [(1, 1), (4, 3), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2), (44, 44), (47, 44), (48, 5), (70, 9), (96, 3), (141, 4)] {
             let a = Mat::from_fn(rows, cols, |i, j| ((i * 31 + j * 17) as f64 * 0.37).sin());
             let x = Mat::from_fn(cols, 3, |i, c| ((i * 7 + c * 5) as f64 * 0.21).cos());
             let want = &a * &x;

@@ -272,23 +272,27 @@ impl Frame {
         //   φ̇' = Q (ω + φ̇) − ω',  φ̈' = Q (α + ω × φ̇ + φ̈) − α' − ω' × φ̇',
         // each collected into a constant, a part linear in x (or φ̇) and the rest; ẋ, φ̇ enter ẍ', φ̈'
         // through the same Q ω̃ − ω̃' Q as x enters ẋ'.
+        // For a rotation Q, Q ω̃ = (Q ω)~ Q: with W = Q ω, A = Q α and c_p = W − ω',
+        //   b_x = Q ω̃ − ω̃' Q = c̃_p Q,
+        //   c_x = Q (α̃ + ω̃ ω̃) − (α̃' + ω̃' ω̃') Q − 2 ω̃' b_x = [(A − α')~ + W̃ W̃ − ω̃' ω̃' − 2 ω̃' c̃_p] Q,
+        // with ã b̃ = b aᵀ − (a · b) I: two 3 × 3 products instead of eight.
         let rt = new.r.transpose();
         let q = rt * self.r;
-        let (w, al) = (skew(&self.omega), skew(&self.alpha));
-        let (wn, an) = (skew(&new.omega), skew(&new.alpha) + skew(&new.omega) * skew(&new.omega));
-        let (qw, qa) = (q * w, q * (al + w * w));
+        let (w, a) = (q * self.omega, q * self.alpha);
+        let wn = new.omega;
+        let cp = w - wn;
+        let bx = Matrix3::from_columns(&[cp.cross(&q.column(0)), cp.cross(&q.column(1)), cp.cross(&q.column(2))]);
+        let k = skew(&(a - new.alpha)) + w * w.transpose() - wn * wn.transpose() - 2.0 * cp * wn.transpose() + Matrix3::identity() * (wn.norm_squared() - w.norm_squared() + 2.0 * wn.dot(&cp));
         let (d0, dv, da) = (rt * (self.xc - new.xc), rt * (self.vc - new.vc), rt * (self.ac - new.ac));
-        let cv = dv - wn * d0;
-        let bx = qw - wn * q;
-        let cp = q * self.omega - new.omega;
+        let cv = dv - wn.cross(&d0);
         RatesMap {
             q,
             cv,
             bx,
-            ca: da - an * d0 - 2.0 * (wn * cv),
-            cx: qa - an * q - 2.0 * (wn * bx),
+            ca: da - new.alpha.cross(&d0) - wn.cross(&wn.cross(&d0)) - 2.0 * wn.cross(&cv),
+            cx: k * q,
             cp,
-            cpp: q * self.alpha - new.alpha - new.omega.cross(&cp),
+            cpp: a - new.alpha - wn.cross(&cp),
         }
     }
 

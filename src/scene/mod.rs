@@ -334,24 +334,17 @@ impl Scene {
 
     /// Every input finite; no force at a station index beyond `load_stations` (it would act nowhere).
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), SolverError> {
-        // The usual case at once: every input finite, no hub turn with a hub inertia, no load at a
-        // station the scene lacks; else the checks below name the input.
-        let scalars = [inputs.root_torque, inputs.rotor_speed_in, inputs.pitch];
-        let finite = inputs.f_ext.iter().chain(&inputs.hub_x).chain(&inputs.hub_theta).chain(&scalars).all(|v| v.is_finite());
-        let used = self.sys.stations.len();
-        let stations_ok = inputs.f_station.iter().enumerate().all(|(i, f)| f.iter().all(|v| v.is_finite() && (i < used || *v == 0.0)));
-        if finite && stations_ok && (self.cfg.hub_inertia == 0.0 || inputs.hub_theta.iter().all(|v| *v == 0.0)) {
-            return Ok(());
-        }
-        let hub = [("hub.x1", inputs.hub_x[0]), ("hub.x2", inputs.hub_x[1]), ("hub.x3", inputs.hub_x[2]), ("hub.theta1", inputs.hub_theta[0]), ("hub.theta2", inputs.hub_theta[1]), ("hub.theta3", inputs.hub_theta[2])];
-        for (name, v) in [("F_ext.x1", inputs.f_ext[0]), ("F_ext.x2", inputs.f_ext[1]), ("F_ext.x3", inputs.f_ext[2]), ("root_torque", inputs.root_torque), ("rotor_speed_in", inputs.rotor_speed_in), ("pitch", inputs.pitch)].into_iter().chain(hub) {
-            if !v.is_finite() {
-                return Err(SolverError::param(name, format!("input {v} is not finite")));
-            }
+        // The values alone, their names looked up only for the one that fails (building the twelve
+        // named pairs cost 1 k instructions a step).
+        const NAMES: [&str; 12] = ["F_ext.x1", "F_ext.x2", "F_ext.x3", "root_torque", "rotor_speed_in", "pitch", "hub.x1", "hub.x2", "hub.x3", "hub.theta1", "hub.theta2", "hub.theta3"];
+        let (f, x, th) = (inputs.f_ext, inputs.hub_x, inputs.hub_theta);
+        let values = [f[0], f[1], f[2], inputs.root_torque, inputs.rotor_speed_in, inputs.pitch, x[0], x[1], x[2], th[0], th[1], th[2]];
+        if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            return Err(SolverError::param(NAMES[k], format!("input {} is not finite", values[k])));
         }
         if self.cfg.hub_inertia > 0.0 {
-            if let Some((name, v)) = hub[3..].iter().find(|(_, v)| *v != 0.0) {
-                return Err(SolverError::param(name, format!("input {v} rad turns the hub, which the hub_inertia model does not cover (its axis is the fixed x1); use hub_inertia = 0 with a rotated hub")));
+            if let Some(k) = (9..12).find(|&k| values[k] != 0.0) {
+                return Err(SolverError::param(NAMES[k], format!("input {} rad turns the hub, which the hub_inertia model does not cover (its axis is the fixed x1); use hub_inertia = 0 with a rotated hub", values[k])));
             }
         }
         let used = self.sys.stations.len();

@@ -374,6 +374,16 @@ mod simd {
         None
     }
 
+    /// The mask of lanes 0 .. k of a chunk of four, for masked loads and stores (a lane is read or
+    /// written where its mask's top bit is set).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn lanes(k: usize) -> std::arch::x86_64::__m256i {
+        use std::arch::x86_64::_mm256_setr_epi64x;
+        _mm256_setr_epi64x(if k > 0 { -1 } else { 0 }, if k > 1 { -1 } else { 0 }, if k > 2 { -1 } else { 0 }, if k > 3 { -1 } else { 0 })
+    }
+
     /// `dense_quads` as (Σ_i x_i A_t[i, :]) · y: the rows of each A_t, weighted by x, summed into
     /// registers over a block of 16 columns, then the block's lanes weighted by y and reduced once.
     /// (Row by row, (A_t y)_i weighted by x_i, each row's lanes were reduced on their own: half of
@@ -417,7 +427,7 @@ mod simd {
     unsafe fn quads_block<const T: usize, const R: usize, const MASKED: bool>(n: usize, a: [&[f64]; T], x: &[f64], y: &[f64], c0: usize) -> [f64; T] {
         use std::arch::x86_64::*;
         let tail = (n - c0) % 4;
-        let mask = _mm256_setr_epi64x(if tail > 0 { -1 } else { 0 }, if tail > 1 { -1 } else { 0 }, if tail > 2 { -1 } else { 0 }, 0);
+        let mask = lanes(tail);
         // SAFETY (all reads): register r covers columns c0 + 4r .. c0 + 4r + 4, below n but for the
         // masked last one, whose loaded lanes are below n.
         let load = |p: *const f64, r: usize| unsafe { if MASKED && r == R - 1 { _mm256_maskload_pd(p.add(4 * r), mask) } else { _mm256_loadu_pd(p.add(4 * r)) } };
@@ -455,8 +465,6 @@ mod simd {
     unsafe fn dense_rows_avx<const T: usize>(n: usize, t: [(&[f64], &[f64]); T], c: f64, y: &mut [f64]) {
         use std::arch::x86_64::*;
         let full = n / 4 * 4;
-        // Lanes 0 .. k of a chunk (a lane is loaded where its mask's top bit is set).
-        let lanes = |k: usize| _mm256_setr_epi64x(if k > 0 { -1 } else { 0 }, if k > 1 { -1 } else { 0 }, if k > 2 { -1 } else { 0 }, if k > 3 { -1 } else { 0 });
         let mask = lanes(n - full);
         let cv = _mm256_set1_pd(c);
         let mut i = 0;
@@ -523,7 +531,6 @@ mod simd {
     unsafe fn band_quads_avx<const T: usize>(n: usize, lo: &[usize], start: &[usize], a: [&[f64]; T], x: &[f64], y: &[f64]) -> [f64; T] {
         use std::arch::x86_64::*;
         assert!(start.len() > n && lo.len() >= n && x.len() >= n && a.iter().all(|m| m.len() >= start[n]));
-        let lanes = |k: usize| _mm256_setr_epi64x(if k > 0 { -1 } else { 0 }, if k > 1 { -1 } else { 0 }, if k > 2 { -1 } else { 0 }, 0);
         let mut out = [0.0; T];
         for i in 0..n {
             let (s, len, c) = (start[i], start[i + 1] - start[i], lo[i]);

@@ -4,7 +4,7 @@
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{LuSymbolicParams, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::linalg::lu::partial_pivoting::{factor as dense_factor, inverse as dense_inverse};
+use faer::linalg::lu::partial_pivoting::factor as dense_factor;
 use faer::{Conj, Mat, Par};
 
 /// Dense storage for small or dense systems (a reduced model's K̂ is full): assembled straight into
@@ -82,7 +82,6 @@ impl SparseKkt {
             symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
             dense_factor::lu_in_place_scratch::<usize, f64>(n, n, Par::Seq, Default::default()),
-            dense_inverse::inverse_scratch::<usize, f64>(n, Par::Seq),
         ]);
         let dense = use_dense.then(|| {
             let ld = n.next_multiple_of(8);
@@ -136,10 +135,17 @@ impl SparseKkt {
             // steps (`dynamics::REFACTOR_CONTRACTION`) there are about 40 solves per factorization,
             // and faer's triangular solves cost 16 k instructions at n = 44 against 2 k for the
             // product (callgrind, Section 5 scene).
+            // K̂⁻¹ = U⁻¹ L⁻¹ P as two triangular solves of the permuted identity, which faer blocks
+            // over all columns at once: 3.3x fewer instructions than `lu::partial_pivoting::inverse`'s
+            // triangular inverses and their product at n = 44 (callgrind).
             let lu = faer::MatRef::from_column_major_slice_with_stride(&d.lu, n, n, d.ld);
-            let perm = faer::perm::PermRef::new_checked(&d.perm, &d.perm_inv, n);
-            let inv = faer::MatMut::from_column_major_slice_with_stride_mut(&mut d.inv, n, n, d.ld);
-            dense_inverse::inverse(inv, lu, lu, perm, Par::Seq, MemStack::new(&mut self.mem));
+            d.inv.fill(0.0);
+            for (i, &p) in d.perm.iter().enumerate() {
+                d.inv[p * d.ld + i] = 1.0;
+            }
+            let mut inv = faer::MatMut::from_column_major_slice_with_stride_mut(&mut d.inv, n, n, d.ld);
+            faer::linalg::triangular_solve::solve_unit_lower_triangular_in_place(lu, inv.as_mut(), Par::Seq);
+            faer::linalg::triangular_solve::solve_upper_triangular_in_place(lu, inv.as_mut(), Par::Seq);
             if d.inv.iter().any(|v| !v.is_finite()) {
                 return Err("LU factorization failed: K̂ is singular".into());
             }
@@ -187,6 +193,30 @@ impl SparseKkt {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The dense and the sparse route solve K̂ x = b: the residual |K̂ x − b| is at round-off (1e-12 of
+    /// |b|) for a nonsymmetric matrix that needs pivoting (zero diagonal in the border, as K̂'s has).
+    #[test]
+    fn solve_solves() {
+        for n in [44usize, 80] {
+            let order: Vec<(usize, usize)> = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).filter(|&(i, j)| n <= 64 || i.abs_diff(j) <= 3).collect();
+            let val = |i: usize, j: usize| if i == j && i + 4 < n { 5.0 + (i as f64).sin() } else if i == j { 0.0 } else { ((3 * i + 7 * j) as f64 * 0.37).sin() };
+            let mut k = SparseKkt::new(n, &order).unwrap();
+            assert_eq!(k.dense.is_some(), n <= 64);
+            k.begin();
+            for &(i, j) in &order {
+                k.add(val(i, j));
+            }
+            k.factorize().unwrap();
+            let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.9).cos()).collect();
+            let mut x = b.clone();
+            k.solve(&mut x);
+            for i in 0..n {
+                let kx: f64 = order.iter().filter(|&&(r, _)| r == i).map(|&(r, c)| val(r, c) * x[c]).sum();
+                assert!((kx - b[i]).abs() <= 1e-12, "n = {n}, row {i}: {kx} vs {}", b[i]);
+            }
+        }
+    }
 
     /// `solve_tail` against `solve`, dense (n <= 64) and sparse (a banded n = 80), for a right-hand
     /// side zero in its first entries.

@@ -165,6 +165,7 @@ impl Model {
     }
 
     /// Node displacement and rotation (frame components) of a boundary node.
+    #[inline]
     pub fn node_values(&self, e: End, z: &[f64]) -> NodeValues {
         let o = self.observer(e);
         let y = self.body_slice(e.body, z);
@@ -202,6 +203,7 @@ impl Model {
     }
 
     /// Fixed-frame position x̄_c + R (s + u) of a boundary node (Eq. 2).
+    #[inline]
     fn node_position(&self, e: End, ends: &Ends) -> Vector3<f64> {
         ends.x[Ends::idx(e)]
     }
@@ -213,12 +215,14 @@ impl Model {
     /// against its frame by about the deflection slope, and the linearization error φ²/2 then
     /// changes whenever a frame update re-expresses φ: every update would leave a constraint
     /// violation for Newton to remove. The exact rotation keeps Eq. 18 invariant under updates.
+    #[inline]
     fn node_vector(&self, e: End, n: &Vector3<f64>, frames: &[Frame], ends: &Ends) -> (Vector3<f64>, Vector3<f64>) {
         let body = ends.rot[Ends::idx(e)] * n;
         (body, frames[e.body].r * body)
     }
 
     /// The body vector of a rotation row: against the hub (the root rows) turned by −pitch about x3.
+    #[inline]
     fn root_vector(&self, na: &Vector3<f64>, b: &Partner, pitch: f64) -> Vector3<f64> {
         match b {
             Partner::Body(..) => *na,
@@ -227,6 +231,7 @@ impl Model {
         }
     }
 
+    #[inline]
     fn partner_vector(&self, p: &Partner, frames: &[Frame], ends: &Ends, hub: &HubPose) -> Vector3<f64> {
         match p {
             Partner::Body(e, n) => self.node_vector(*e, n, frames, ends).1,

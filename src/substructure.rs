@@ -46,9 +46,11 @@ impl Observer {
         }
         dot(v, &x[*lo..*lo + v.len()])
     }
+    #[inline]
     pub fn displacement(&self, x: &[f64]) -> Vector3<f64> {
         Vector3::new(self.value(0, x), self.value(1, x), self.value(2, x))
     }
+    #[inline]
     pub fn rotation(&self, x: &[f64]) -> Vector3<f64> {
         Vector3::new(self.value(3, x), self.value(4, x), self.value(5, x))
     }

@@ -58,6 +58,11 @@ impl Observer {
     pub fn add_transpose(&self, c: &[f64; 6], g: &mut [f64]) {
         for (r, (lo, v)) in self.runs.iter().enumerate() {
             if c[r] != 0.0 {
+                // A single entry (a boundary node's rows, as in `value`) at once.
+                if let [x] = v[..] {
+                    g[*lo] += c[r] * x;
+                    continue;
+                }
                 for (gj, vj) in g[*lo..*lo + v.len()].iter_mut().zip(v) {
                     *gj += c[r] * vj;
                 }

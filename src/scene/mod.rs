@@ -26,6 +26,9 @@ pub struct Scene {
     state: State,
     table: BladeTable,
     messages: Vec<String>,
+    /// Work storage of `outputs` for the boundary nodes (`Model::fill_ends`), so that reading the
+    /// outputs allocates nothing (`Model::ends` allocated three vectors a call).
+    ends: std::cell::RefCell<crate::assembly::Ends>,
 }
 
 /// Reads the blade table a configuration names; `blade_length` (m, 0 = from the files) places the
@@ -266,7 +269,7 @@ impl Scene {
         for (k, note) in table.notes.iter().enumerate() {
             messages.insert(1 + k, format!("blade: {note}"));
         }
-        Ok(Scene { cfg: cfg.clone(), sys, state, table, messages })
+        Ok(Scene { cfg: cfg.clone(), sys, state, table, messages, ends: Default::default() })
     }
 
     pub fn config(&self) -> &SceneConfig {
@@ -545,14 +548,16 @@ impl Scene {
         let pose = s.hub_pose();
         // The rotor axis: the hub's x1, through the hub centre.
         let axis = pose.r * Vector3::x();
-        let ends = m.ends(&s.z, &s.frames);
+        let mut ends = self.ends.borrow_mut();
+        m.fill_ends(&s.z, &s.frames, &mut ends);
+        let ends = &*ends;
         for (i, row) in m.rows.iter().enumerate() {
             match row {
                 Row::RootOnHub { .. } => {
                     force += m.hub_force(i, s.lam[i], &s.frames);
-                    moment += m.hub_moment(i, s.lam[i], &s.frames, &ends, &pose);
+                    moment += m.hub_moment(i, s.lam[i], &s.frames, ends, &pose);
                 }
-                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, &ends, &pose),
+                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, ends, &pose),
                 _ => {}
             }
         }

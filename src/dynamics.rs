@@ -345,7 +345,8 @@ pub struct System {
     pub stations: Vec<PointLoad>,
     pub pulse: Option<SceneLoad>,
     mats: Vec<BodyMatrices>,
-    kkt: Option<SparseKkt>,
+    /// Boxed: `residual` takes it out and puts it back, a pointer moved rather than the struct copied.
+    kkt: Option<Box<SparseKkt>>,
     rhs: Vec<f64>,
     /// Frame-update work storage: FE values of (z, ż, z̈) before and after, and reduced columns.
     /// Newton increment work vector.
@@ -416,7 +417,7 @@ impl System {
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
         let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
         let order = sys.pattern_order();
-        sys.kkt = Some(SparseKkt::new(n, &order).expect("the model's K̂ pattern"));
+        sys.kkt = Some(Box::new(SparseKkt::new(n, &order).expect("the model's K̂ pattern")));
         sys
     }
 

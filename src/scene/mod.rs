@@ -466,7 +466,9 @@ impl Scene {
         let (hx0, ht0) = (self.state.hub_x, self.state.hub_theta);
         let (hx1, ht1) = (Vector3::from(inputs.hub_x), Vector3::from(inputs.hub_theta));
         let _ = dt;
-        let mut s = self.sys.copy_of(&self.state);
+        // The first substep starts from the state itself (a step works on its own copy and leaves
+        // its start untouched), the later ones from the substep before.
+        let mut cur: Option<State> = None;
         let (mut iters, mut updates) = (0, 0);
         for k in 0..n {
             let t_end = if regular {
@@ -478,11 +480,14 @@ impl Scene {
             };
             let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
             let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t), hub_x_end: hx0 + (hx1 - hx0) * frac(t), hub_theta_end: ht0 + (ht1 - ht0) * frac(t) };
-            let next = self.substep(&s, t_end, &si, 0)?;
-            self.sys.recycle(std::mem::replace(&mut s, next));
-            iters += s.iterations;
-            updates += s.updates;
+            let next = Self::substep(&mut self.sys, &mut self.messages, cur.as_ref().unwrap_or(&self.state), t_end, &si, 0)?;
+            iters += next.iterations;
+            updates += next.updates;
+            if let Some(old) = cur.replace(next) {
+                self.sys.recycle(old);
+            }
         }
+        let mut s = cur.expect("at least one substep");
         s.iterations = iters;
         s.updates = updates;
         self.update_azimuth(&mut s);
@@ -492,19 +497,19 @@ impl Scene {
     }
 
     /// One substep, retried as two halves on failure.
-    fn substep(&mut self, s: &State, t_end: f64, inputs: &dyn Fn(f64) -> StepInputs, depth: u32) -> Result<State, SolverError> {
-        match self.sys.step(s, t_end, &inputs(t_end)) {
+    fn substep(sys: &mut System, messages: &mut Vec<String>, s: &State, t_end: f64, inputs: &dyn Fn(f64) -> StepInputs, depth: u32) -> Result<State, SolverError> {
+        match sys.step(s, t_end, &inputs(t_end)) {
             Ok(n) => Ok(n),
             Err(e) if depth >= MAX_HALVINGS => Err(e),
             Err(e) => {
                 let mid = 0.5 * (s.t + t_end);
-                let first = self.substep(s, mid, inputs, depth + 1);
-                match first.and_then(|m| self.substep(&m, t_end, inputs, depth + 1).map(|n| (m, n))) {
+                let first = Self::substep(sys, messages, s, mid, inputs, depth + 1);
+                match first.and_then(|m| Self::substep(sys, messages, &m, t_end, inputs, depth + 1).map(|n| (m, n))) {
                     Ok((m, mut n)) => {
                         n.iterations += m.iterations;
                         n.updates += m.updates;
                         if depth == 0 {
-                            self.messages.push(format!("step to t = {t_end:.6} s retried in smaller substeps after: {e}"));
+                            messages.push(format!("step to t = {t_end:.6} s retried in smaller substeps after: {e}"));
                         }
                         Ok(n)
                     }

@@ -108,6 +108,20 @@ impl ProfileMatrix {
     pub fn set_lincomb(&mut self, terms: &[(f64, &ProfileMatrix)]) {
         debug_assert!(terms.iter().all(|(_, a)| self.same_pattern(a)));
         let n = self.val.len();
+        // One pass over the entries for the frame matrices' term counts (C: 4, K: 11), the terms summed
+        // in registers in the order the passes of four would take them (the same sums, bit for bit).
+        macro_rules! one_pass {
+            ($t:literal) => {{
+                let c: [f64; $t] = std::array::from_fn(|k| terms[k].0);
+                let a: [&[f64]; $t] = std::array::from_fn(|k| &terms[k].1.val[..n]);
+                return simd::lincomb(&mut self.val, c, a);
+            }};
+        }
+        match terms.len() {
+            4 => one_pass!(4),
+            11 => one_pass!(11),
+            _ => {}
+        }
         let mut first = true;
         for group in terms.chunks(4) {
             let c = |k: usize| group.get(k).map_or(0.0, |t| t.0);
@@ -576,6 +590,72 @@ mod simd {
         out
     }
 
+    /// v = Σ c_k a_k over T terms, element by element, each sum in the order k = 0 .. T.
+    pub fn lincomb<const T: usize>(v: &mut [f64], c: [f64; T], a: [&[f64]; T]) {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_fma() {
+            // SAFETY: the CPU has the features the function is compiled for.
+            return unsafe { lincomb_avx::<T>(v, c, a) };
+        }
+        lincomb_imp::<false, T>(v, c, a)
+    }
+
+    /// `lincomb_imp` in intrinsics, the T coefficients held in registers (compiled from
+    /// `lincomb_imp`, the 11-term sum of K came out at twice the instructions of passes of four).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn lincomb_avx<const T: usize>(v: &mut [f64], c: [f64; T], a: [&[f64]; T]) {
+        use std::arch::x86_64::*;
+        let n = v.len();
+        assert!(a.iter().all(|x| x.len() >= n));
+        let cv: [__m256d; T] = c.map(|x| _mm256_set1_pd(x));
+        let full = n / 4 * 4;
+        let mut i = 0;
+        while i < full {
+            let mut acc = _mm256_setzero_pd();
+            for t in 0..T {
+                // SAFETY: i + 4 ≤ full ≤ n ≤ a_t.len() (asserted).
+                acc = _mm256_fmadd_pd(cv[t], unsafe { _mm256_loadu_pd(a[t].as_ptr().add(i)) }, acc);
+            }
+            // SAFETY: i + 4 ≤ n = v.len().
+            unsafe { _mm256_storeu_pd(v.as_mut_ptr().add(i), acc) };
+            i += 4;
+        }
+        for k in full..n {
+            let mut acc = 0.0;
+            for t in 0..T {
+                acc = c[t].mul_add(a[t][k], acc);
+            }
+            v[k] = acc;
+        }
+    }
+
+    #[inline(always)]
+    fn lincomb_imp<const FMA: bool, const T: usize>(v: &mut [f64], c: [f64; T], a: [&[f64]; T]) {
+        let n = v.len();
+        let a = a.map(|x| &x[..n]);
+        let (vc, vr) = v.as_chunks_mut::<4>();
+        let chunks: [&[[f64; 4]]; T] = a.map(|x| x.as_chunks::<4>().0);
+        for (j, w) in vc.iter_mut().enumerate() {
+            let mut acc = [0.0; 4];
+            for t in 0..T {
+                let x = &chunks[t][j];
+                for k in 0..4 {
+                    acc[k] = madd::<FMA>(c[t], x[k], acc[k]);
+                }
+            }
+            *w = acc;
+        }
+        let base = n / 4 * 4;
+        for (k, w) in vr.iter_mut().enumerate() {
+            let mut acc = 0.0;
+            for t in 0..T {
+                acc = madd::<FMA>(c[t], a[t][base + k], acc);
+            }
+            *w = acc;
+        }
+    }
+
     /// v = Σ c_k a_k (+ v unless `first`), element by element.
     pub fn lincomb4(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
         #[cfg(target_arch = "x86_64")]
@@ -706,6 +786,16 @@ mod tests {
                     let want: f64 = terms.iter().map(|(c, m)| c * m.get(i, j)).sum();
                     assert!((out.get(i, j) - want).abs() <= 1e-12 * want.abs().max(1.0), "{count} terms at ({i}, {j}): {} vs {want}", out.get(i, j));
                 }
+            }
+            // The one-pass sums (4 and 11 terms) are the passes of four's, bit for bit.
+            if count > 0 {
+                let mut passes = vec![f64::NAN; out.val.len()];
+                for (g, group) in terms.chunks(4).enumerate() {
+                    let c = |k: usize| group.get(k).map_or(0.0, |t| t.0);
+                    let a = |k: usize| group.get(k).map_or(&group[0].1.val[..], |t| &t.1.val[..]);
+                    simd::lincomb4(&mut passes, [c(0), c(1), c(2), c(3)], [a(0), a(1), a(2), a(3)], g == 0);
+                }
+                assert_eq!(passes, out.val, "{count} terms");
             }
         }
     }

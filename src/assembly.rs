@@ -248,11 +248,13 @@ impl Model {
     }
 
     /// `eval_row` with the boundary nodes read already (`fill_ends`).
+    #[inline]
     pub fn eval_row_at(&self, i: usize, frames: &[Frame], ends: &Ends, hub: &HubPose) -> RowEval {
         self.eval_row_imp::<true>(i, frames, ends, hub)
     }
 
     /// The value alone of `eval_row_at` (the constraint checks and the joint closing need no B).
+    #[inline]
     pub fn row_value_at(&self, i: usize, frames: &[Frame], ends: &Ends, hub: &HubPose) -> f64 {
         self.eval_row_imp::<false>(i, frames, ends, hub).value
     }

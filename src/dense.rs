@@ -45,6 +45,28 @@ impl PaddedMat {
         self.ld
     }
 
+    /// out_j += Σ_i c_i A[i, j] (the transpose applied to c) for an A of at most eight rows, each
+    /// column's eight padded entries against c in two registers (the inertial load of a body from its
+    /// seven stacked moment rows, `Substructure::add_inertial_load`).
+    ///
+    /// # Panics
+    /// If A has more than eight rows, c fewer than `rows` entries or out fewer than `cols`.
+    pub fn add_transpose_mul8(&self, c: &[f64], out: &mut [f64]) {
+        assert!(self.rows <= 8 && c.len() >= self.rows && out.len() >= self.cols);
+        let mut cp = [0.0; 8];
+        cp[..self.rows].copy_from_slice(&c[..self.rows]);
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the features; rows ≤ 8 (asserted), so ld is 4 or 8.
+            return unsafe { transpose_mul8_avx(&self.val, self.ld, self.cols, &cp, out) };
+        }
+        // The padding rows are zero, so a column's ld ≤ 8 entries meet cp's zeros past `rows`.
+        let ld = self.ld;
+        for (j, o) in out[..self.cols].iter_mut().enumerate() {
+            *o += self.val[j * ld..(j + 1) * ld].iter().zip(&cp).map(|(v, c)| v * c).sum::<f64>();
+        }
+    }
+
     /// out[c ld + i] = (A x_c)_i for i < ld (the padding rows come out zero).
     ///
     /// # Panics
@@ -58,6 +80,43 @@ impl PaddedMat {
             return unsafe { mul_cols_avx::<C>(&self.val, self.ld, x, out) };
         }
         mul_cols_imp::<false, C>(&self.val, self.ld, x, out)
+    }
+}
+
+/// `PaddedMat::add_transpose_mul8` for ld = 4 or 8: four columns at a time, each against c in one or
+/// two registers, their four sums reduced together and added to out in one vector.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn transpose_mul8_avx(val: &[f64], ld: usize, cols: usize, c: &[f64; 8], out: &mut [f64]) {
+    use std::arch::x86_64::*;
+    assert!((ld == 4 || ld == 8) && val.len() >= ld * cols && out.len() >= cols);
+    let (c0, c1) = (unsafe { _mm256_loadu_pd(c.as_ptr()) }, unsafe { _mm256_loadu_pd(c.as_ptr().add(4)) });
+    let col = |j: usize| -> __m256d {
+        // SAFETY: j < cols, and column j holds ld entries from j ld (asserted sizes).
+        unsafe {
+            let p = val.as_ptr().add(j * ld);
+            let lo = _mm256_mul_pd(c0, _mm256_loadu_pd(p));
+            if ld == 8 { _mm256_fmadd_pd(c1, _mm256_loadu_pd(p.add(4)), lo) } else { lo }
+        }
+    };
+    let mut j = 0;
+    while j + 4 <= cols {
+        let (a, b, cc, d) = (col(j), col(j + 1), col(j + 2), col(j + 3));
+        // [a0+a1, b0+b1, a2+a3, b2+b3] and the same for c, d; the halves crossed and added.
+        let (hab, hcd) = (_mm256_hadd_pd(a, b), _mm256_hadd_pd(cc, d));
+        let sums = _mm256_add_pd(_mm256_permute2f128_pd::<0x20>(hab, hcd), _mm256_permute2f128_pd::<0x31>(hab, hcd));
+        // SAFETY: j + 4 ≤ cols ≤ out.len().
+        unsafe {
+            let o = out.as_mut_ptr().add(j);
+            _mm256_storeu_pd(o, _mm256_add_pd(_mm256_loadu_pd(o), sums));
+        }
+        j += 4;
+    }
+    while j < cols {
+        let v = col(j);
+        let h = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd::<1>(v));
+        out[j] += _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+        j += 1;
     }
 }
 
@@ -311,6 +370,25 @@ fn rows_imp<const FMA: bool, const C: usize>(val: &[f64], rows: usize, ld: usize
 mod tests {
     use super::*;
     use faer::Mat;
+
+    /// `add_transpose_mul8` against plain sums for 1 to 8 rows (ld 4 and 8) and column counts with every
+    /// tail of the four-column blocks, adding into what out holds.
+    #[test]
+    fn transpose_product_agrees_with_plain_sums() {
+        for rows in 1..=8 {
+            for cols in [1, 3, 4, 5, 15, 18, 66] {
+                let a = Mat::from_fn(rows, cols, |i, j| ((i * 31 + j * 17) as f64 * 0.37).sin());
+                let p = PaddedMat::from_faer(a.as_ref());
+                let c: Vec<f64> = (0..rows).map(|i| (i as f64 * 0.7).cos()).collect();
+                let mut out: Vec<f64> = (0..cols).map(|j| j as f64).collect();
+                p.add_transpose_mul8(&c, &mut out);
+                for j in 0..cols {
+                    let want = j as f64 + (0..rows).map(|i| c[i] * a[(i, j)]).sum::<f64>();
+                    assert!((out[j] - want).abs() <= 1e-14 * rows as f64, "{rows} x {cols}, column {j}: {} vs {want}", out[j]);
+                }
+            }
+        }
+    }
 
     /// Against faer's product, for row counts around the register blocks (every remainder of 4 and
     /// of 12) and both compilations.

@@ -365,17 +365,11 @@ impl Substructure {
     /// The torsional inertia added to M also feels the frame's angular acceleration about x3:
     /// −α3 ∫ ρ(I1'+I2') N_φ3, so that ρ(I1'+I2')(α3 + φ̈3) is the same in any frame.
     pub fn add_inertial_load(&self, ac: &Vector3<f64>, w: &Vector3<f64>, al: &Vector3<f64>, g: &Vector3<f64>, f: &mut [f64]) {
-        for (fi, t) in f.iter_mut().zip(&self.tors) {
-            *fi -= al[2] * t;
-        }
         let a = skew(al) + skew(w) * skew(w);
-        for p in 0..3 {
-            let c_m0 = g[p] - ac[p];
-            let c_sv = -a[(p, 2)];
-            for ((fi, m), s) in f.iter_mut().zip(&self.m0[p]).zip(&self.sv[p]) {
-                *fi += c_m0 * m + c_sv * s;
-            }
-        }
+        // One pass over f with the stacked rows [m0; sv; tors] (`moment_rows`) against their seven
+        // coefficients, instead of four passes over the vectors.
+        let c = [g[0] - ac[0], g[1] - ac[1], g[2] - ac[2], -a[(0, 2)], -a[(1, 2)], -a[(2, 2)], -al[2]];
+        self.moment_rows.add_transpose_mul8(&c, f);
     }
 
     /// ∫ μ x for x = s + u (moving components).

@@ -362,7 +362,16 @@ mod simd {
         if avx2_fma() {
             assert!(t.iter().all(|(a, x)| a.len() >= n * n && x.len() >= n) && y.len() >= n);
             // SAFETY: the CPU has the features; the sizes are asserted.
-            unsafe { dense_rows_avx::<3>(n, t, c, y) };
+            unsafe {
+                match n.div_ceil(4) {
+                    1 => dense_rows_xs_avx::<3, 1>(n, t, c, y),
+                    2 => dense_rows_xs_avx::<3, 2>(n, t, c, y),
+                    3 => dense_rows_xs_avx::<3, 3>(n, t, c, y),
+                    4 => dense_rows_xs_avx::<3, 4>(n, t, c, y),
+                    5 => dense_rows_xs_avx::<3, 5>(n, t, c, y),
+                    _ => dense_rows_avx::<3>(n, t, c, y),
+                }
+            }
             return true;
         }
         let _ = (n, t, c, y);
@@ -518,6 +527,49 @@ mod simd {
                 }
             }
             i += 4;
+        }
+    }
+
+    /// `dense_rows_avx` for n ≤ 4 Q with each x_t held in Q registers: the four rows of a block
+    /// then take 4 Q multiply-adds with no loads of x and no column loop, and their sums go into y
+    /// once per matrix (at n = 15, 18 the column loop, the x loads and the row pointers of the general
+    /// kernel took half of its 1.4 k instructions a call).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn dense_rows_xs_avx<const T: usize, const Q: usize>(n: usize, t: [(&[f64], &[f64]); T], c: f64, y: &mut [f64]) {
+        use std::arch::x86_64::*;
+        assert!(n > 4 * (Q - 1) && n <= 4 * Q && t.iter().all(|(a, x)| a.len() >= n * n && x.len() >= n) && y.len() >= n);
+        let mask = lanes(n - 4 * (Q - 1));
+        let cv = _mm256_set1_pd(c);
+        for (a, x) in t {
+            // SAFETY (all pointer reads): chunks q < Q − 1 lie below 4 (Q − 1) < n, the last one is
+            // masked to its lanes below n; rows i + k.min(r − 1) < n.
+            let xs: [__m256d; Q] = std::array::from_fn(|q| unsafe { if q + 1 < Q { _mm256_loadu_pd(x.as_ptr().add(4 * q)) } else { _mm256_maskload_pd(x.as_ptr().add(4 * q), mask) } });
+            let mut i = 0;
+            while i < n {
+                let r = (n - i).min(4);
+                let rows: [*const f64; 4] = std::array::from_fn(|k| unsafe { a.as_ptr().add((i + k.min(r - 1)) * n) });
+                let mut acc = [_mm256_setzero_pd(); 4];
+                for q in 0..Q {
+                    for k in 0..4 {
+                        let av = unsafe { if q + 1 < Q { _mm256_loadu_pd(rows[k].add(4 * q)) } else { _mm256_maskload_pd(rows[k].add(4 * q), mask) } };
+                        acc[k] = _mm256_fmadd_pd(av, xs[q], acc[k]);
+                    }
+                }
+                let (h01, h23) = (_mm256_hadd_pd(acc[0], acc[1]), _mm256_hadd_pd(acc[2], acc[3]));
+                let sums = _mm256_add_pd(_mm256_permute2f128_pd::<0x20>(h01, h23), _mm256_permute2f128_pd::<0x31>(h01, h23));
+                // SAFETY: rows i .. i + r of y, r < 4 by a masked load and store.
+                unsafe {
+                    let yp = y.as_mut_ptr().add(i);
+                    if r == 4 {
+                        _mm256_storeu_pd(yp, _mm256_fmadd_pd(cv, sums, _mm256_loadu_pd(yp)));
+                    } else {
+                        let m = lanes(r);
+                        _mm256_maskstore_pd(yp, m, _mm256_fmadd_pd(cv, sums, _mm256_maskload_pd(yp, m)));
+                    }
+                }
+                i += 4;
+            }
         }
     }
 

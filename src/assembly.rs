@@ -78,12 +78,11 @@ pub struct NodeValues {
     pub phi: Vector3<f64>,
 }
 
-/// Displacement and exp(φ̃) of the boundary nodes A and B of every body for one coordinate vector,
+/// exp(φ̃) and fixed-frame position of the boundary nodes A and B of every body for one coordinate vector,
 /// read once for all the constraint rows (each rotation row would otherwise redo the observers and a
 /// Rodrigues formula for every node it touches).
 #[derive(Debug, Clone, Default)]
 pub struct Ends {
-    u: Vec<Vector3<f64>>,
     rot: Vec<Matrix3<f64>>,
     /// Fixed-frame positions x̄_c + R (s + u) (`Model::node_position`).
     x: Vec<Vector3<f64>>,
@@ -172,11 +171,10 @@ impl Model {
         NodeValues { u: o.displacement(y), phi: o.rotation(y) }
     }
 
-    /// Fills `ends` with the boundary nodes' displacement and exp(φ̃) for coordinates z, for the
+    /// Fills `ends` with the boundary nodes' exp(φ̃) and fixed-frame positions for coordinates z, for the
     /// nodes a constraint row reads (the others keep what they held).
     pub fn fill_ends(&self, z: &[f64], frames: &[Frame], ends: &mut Ends) {
         let n = 2 * self.bodies.len();
-        ends.u.resize(n, Vector3::zeros());
         ends.rot.resize(n, Matrix3::identity());
         ends.x.resize(n, Vector3::zeros());
         for body in 0..self.bodies.len() {
@@ -188,7 +186,6 @@ impl Model {
                 }
                 let v = self.node_values(e, z);
                 let s = Vector3::new(0.0, 0.0, if at_b { self.bodies[body].length } else { 0.0 });
-                ends.u[Ends::idx(e)] = v.u;
                 ends.rot[Ends::idx(e)] = rodrigues(&v.phi);
                 ends.x[Ends::idx(e)] = f.xc + f.r * (s + v.u);
             }
@@ -323,6 +320,7 @@ impl Model {
 
     /// Force on the hub, fixed components, of the multiplier λ of a root position row: λ along the
     /// row's axis, the k-th axis of the root body's frame; zero for the other rows.
+    #[inline]
     pub fn hub_force(&self, i: usize, lambda: f64, frames: &[Frame]) -> Vector3<f64> {
         match &self.rows[i] {
             Row::RootOnHub { a, k, .. } | Row::Position { a, b: None, k } => frames[a.body].r.column(*k) * lambda,
@@ -334,6 +332,7 @@ impl Model {
     /// for a rotation row; for a hinge root row (force λ e_k on the hub at the root, its φ gradient a
     /// moment on the blade), −arm λ (R* e3 × e_k), so that the sum is the moment at the blade root.
     /// `ends` are the boundary nodes of the state (`fill_ends`).
+    #[inline]
     pub fn hub_moment(&self, i: usize, lambda: f64, frames: &[Frame], ends: &Ends, hub: &HubPose) -> Vector3<f64> {
         match &self.rows[i] {
             Row::RootOnHub { a, k, arm, spinning: false } => {

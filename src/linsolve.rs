@@ -136,8 +136,8 @@ impl SparseKkt {
             // and faer's triangular solves cost 16 k instructions at n = 44 against 2 k for the
             // product (callgrind, Section 5 scene).
             // K̂⁻¹ = U⁻¹ L⁻¹ P as two triangular solves of the permuted identity, which faer blocks
-            // over all columns at once: 3.3x fewer instructions than `lu::partial_pivoting::inverse`'s
-            // triangular inverses and their product at n = 44 (callgrind).
+            // over all columns at once: 111 k instructions at n = 44 against 230 k for
+            // `lu::partial_pivoting::inverse`'s triangular inverses and their product (callgrind).
             let lu = faer::MatRef::from_column_major_slice_with_stride(&d.lu, n, n, d.ld);
             d.inv.fill(0.0);
             for (i, &p) in d.perm.iter().enumerate() {

@@ -532,8 +532,8 @@ mod simd {
 
     /// `dense_rows_avx` for n ≤ 4 Q with each x_t held in Q registers: the four rows of a block
     /// then take 4 Q multiply-adds with no loads of x and no column loop, and their sums go into y
-    /// once per matrix (at n = 15, 18 the column loop, the x loads and the row pointers of the general
-    /// kernel took half of its 1.4 k instructions a call).
+    /// once per matrix (1.4 k instructions a call of the general kernel on average at n = 15, 18;
+    /// 0.9 k and 1.1 k this way).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn dense_rows_xs_avx<const T: usize, const Q: usize>(n: usize, t: [(&[f64], &[f64]); T], c: f64, y: &mut [f64]) {

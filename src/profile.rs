@@ -513,20 +513,33 @@ mod simd {
                     }
                 }
             }
-            // [a0+a1, b0+b1, a2+a3, b2+b3] and the same for rows c, d; then the halves crossed and added.
-            let (h01, h23) = (_mm256_hadd_pd(acc[0], acc[1]), _mm256_hadd_pd(acc[2], acc[3]));
-            let sums = _mm256_add_pd(_mm256_permute2f128_pd::<0x20>(h01, h23), _mm256_permute2f128_pd::<0x31>(h01, h23));
-            // SAFETY: rows i .. i + r of y, r < 4 by a masked load and store.
-            unsafe {
-                let yp = y.as_mut_ptr().add(i);
-                if r == 4 {
-                    _mm256_storeu_pd(yp, _mm256_fmadd_pd(cv, sums, _mm256_loadu_pd(yp)));
-                } else {
-                    let m = lanes(r);
-                    _mm256_maskstore_pd(yp, m, _mm256_fmadd_pd(cv, sums, _mm256_maskload_pd(yp, m)));
-                }
-            }
+            // SAFETY: rows i .. i + r of y, r ≤ 4 (asserted by the caller's sizes).
+            unsafe { add_row_sums(acc, cv, &mut y[i..i + r]) };
             i += 4;
+        }
+    }
+
+    /// y[k] += c · (the sum of acc[k]'s four lanes) for the k < y.len() ≤ 4 rows of a block:
+    /// [a0+a1, b0+b1, a2+a3, b2+b3] and the same for rows c, d, then the halves crossed and added,
+    /// and y updated by one vector FMA (masked for fewer than four rows).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    unsafe fn add_row_sums(acc: [std::arch::x86_64::__m256d; 4], cv: std::arch::x86_64::__m256d, y: &mut [f64]) {
+        use std::arch::x86_64::*;
+        let r = y.len();
+        assert!(r <= 4);
+        let (h01, h23) = (_mm256_hadd_pd(acc[0], acc[1]), _mm256_hadd_pd(acc[2], acc[3]));
+        let sums = _mm256_add_pd(_mm256_permute2f128_pd::<0x20>(h01, h23), _mm256_permute2f128_pd::<0x31>(h01, h23));
+        // SAFETY: the r ≤ 4 entries of y, all four or the first r by a masked load and store.
+        unsafe {
+            let yp = y.as_mut_ptr();
+            if r == 4 {
+                _mm256_storeu_pd(yp, _mm256_fmadd_pd(cv, sums, _mm256_loadu_pd(yp)));
+            } else {
+                let m = lanes(r);
+                _mm256_maskstore_pd(yp, m, _mm256_fmadd_pd(cv, sums, _mm256_maskload_pd(yp, m)));
+            }
         }
     }
 
@@ -556,18 +569,8 @@ mod simd {
                         acc[k] = _mm256_fmadd_pd(av, xs[q], acc[k]);
                     }
                 }
-                let (h01, h23) = (_mm256_hadd_pd(acc[0], acc[1]), _mm256_hadd_pd(acc[2], acc[3]));
-                let sums = _mm256_add_pd(_mm256_permute2f128_pd::<0x20>(h01, h23), _mm256_permute2f128_pd::<0x31>(h01, h23));
-                // SAFETY: rows i .. i + r of y, r < 4 by a masked load and store.
-                unsafe {
-                    let yp = y.as_mut_ptr().add(i);
-                    if r == 4 {
-                        _mm256_storeu_pd(yp, _mm256_fmadd_pd(cv, sums, _mm256_loadu_pd(yp)));
-                    } else {
-                        let m = lanes(r);
-                        _mm256_maskstore_pd(yp, m, _mm256_fmadd_pd(cv, sums, _mm256_maskload_pd(yp, m)));
-                    }
-                }
+                // SAFETY: as above.
+                unsafe { add_row_sums(acc, cv, &mut y[i..i + r]) };
                 i += 4;
             }
         }

@@ -1,18 +1,30 @@
 //! Wall time of the Section 5 scene (30 s in 1500 steps of 0.02 s), one thread, median of repeats,
 //! for the full FE model and the paper's reduced models, in one run with the same policies, with the
-//! outputs computed after every step as the FMU does.
+//! outputs computed after every step as the FMU computes them for a master that reads the loads and
+//! the motion (`Scene::loads_and_motion`); two rows add the energies and momenta of a master that
+//! reads every output (`Scene::outputs`).
 //! `cargo bench --bench scene`.
 
 use flexblade::scene::{Inputs, Reduction, Scene, SceneConfig};
 use std::time::Instant;
 
-fn run(cfg: &SceneConfig) -> Result<f64, String> {
+/// Which outputs are read after every step.
+#[derive(Clone, Copy)]
+enum Reads {
+    LoadsAndMotion,
+    Everything,
+}
+
+fn run(cfg: &SceneConfig, reads: Reads) -> Result<f64, String> {
     let mut s = Scene::new(cfg).map_err(|e| e.to_string())?;
     let steps = (30.0 / cfg.dt).round() as usize;
     let t = Instant::now();
     for _ in 0..steps {
         s.advance(cfg.dt, &Inputs::default()).map_err(|e| e.to_string())?;
-        std::hint::black_box(s.outputs());
+        match reads {
+            Reads::LoadsAndMotion => std::hint::black_box(s.loads_and_motion()),
+            Reads::Everything => std::hint::black_box(s.outputs()),
+        };
     }
     Ok(t.elapsed().as_secs_f64())
 }
@@ -27,31 +39,34 @@ fn main() {
     const REPEATS: usize = 11;
     println!("Section 5 scene, 30 s, dt = 0.02 s, alpha = 0.08 (median of {REPEATS}, one thread, the cases taken in turn)");
     println!("{:<58} {:>5} {:>9} {:>10} {:>9}", "model", "DOF", "wall s", "us/step", "x real");
-    let cases: Vec<(String, SceneConfig)> = vec![
-        ("full FE".into(), full.clone()),
-        ("fixed-fixed 3+12 modes (default)".into(), SceneConfig::default()),
-        ("fixed-free 9+12 modes".into(), SceneConfig { reduction: Reduction::FixedFree, ..full.clone() }),
-        ("full FE 2 x 40 elements".into(), SceneConfig { elements: 40, ..full.clone() }),
-        ("fixed-fixed 2 x 40 elements".into(), SceneConfig { elements: 40, ..SceneConfig::default() }),
-        ("full FE, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..full.clone() }),
-        ("fixed-fixed, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..SceneConfig::default() }),
-        ("full FE, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..full.clone() }),
-        ("fixed-fixed 3+12, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..SceneConfig::default() }),
+    let lm = Reads::LoadsAndMotion;
+    let cases: Vec<(String, SceneConfig, Reads)> = vec![
+        ("full FE".into(), full.clone(), lm),
+        ("fixed-fixed 3+12 modes (default)".into(), SceneConfig::default(), lm),
+        ("fixed-free 9+12 modes".into(), SceneConfig { reduction: Reduction::FixedFree, ..full.clone() }, lm),
+        ("full FE 2 x 40 elements".into(), SceneConfig { elements: 40, ..full.clone() }, lm),
+        ("fixed-fixed 2 x 40 elements".into(), SceneConfig { elements: 40, ..SceneConfig::default() }, lm),
+        ("full FE, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..full.clone() }, lm),
+        ("fixed-fixed, frame_update_tol = 1 mm".into(), SceneConfig { frame_update_tol: 1e-3, ..SceneConfig::default() }, lm),
+        ("full FE, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..full.clone() }, lm),
+        ("fixed-fixed 3+12, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..SceneConfig::default() }, lm),
+        ("full FE, every output read (energies too)".into(), full.clone(), Reads::Everything),
+        ("fixed-fixed 3+12, every output read (energies too)".into(), SceneConfig::default(), Reads::Everything),
     ];
     // Round by round, every case once per round: a slow spell of the machine then falls on every case
     // alike instead of on the one running (this VM's speed drifts by tens of percent over minutes).
     let mut times: Vec<Result<Vec<f64>, String>> = vec![Ok(Vec::new()); cases.len()];
     for _ in 0..REPEATS {
-        for ((_, cfg), t) in cases.iter().zip(times.iter_mut()) {
+        for ((_, cfg, reads), t) in cases.iter().zip(times.iter_mut()) {
             if let Ok(v) = t {
-                match run(cfg) {
+                match run(cfg, *reads) {
                     Ok(x) => v.push(x),
                     Err(e) => *t = Err(e),
                 }
             }
         }
     }
-    for ((name, cfg), t) in cases.iter().zip(&times) {
+    for ((name, cfg, _), t) in cases.iter().zip(&times) {
         let dof = Scene::new(cfg).map(|s| s.n_dof()).unwrap_or(0);
         match t {
             Ok(v) => {

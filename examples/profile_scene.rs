@@ -1,4 +1,6 @@
-//! Runs the Section 5 scene once (for profilers): `profile_scene [reduction] [frame_update_tol] [elements]`.
+//! Runs the Section 5 scene once (for profilers): `profile_scene [reduction] [frame_update_tol] [elements]
+//! [everything]`, reading the loads and motion after every step (`Scene::loads_and_motion`), or every
+//! output when `everything` is 1 (`Scene::outputs`).
 use flexblade::scene::{Inputs, Reduction, Scene, SceneConfig};
 fn main() {
     let a: Vec<f64> = std::env::args().skip(1).map(|s| s.parse().unwrap()).collect();
@@ -8,7 +10,7 @@ fn main() {
     let (mut it, mut up) = (0, 0);
     for _ in 0..1500 {
         s.advance(0.02, &Inputs::default()).unwrap();
-        let o = s.outputs();
+        let o = if a.get(3) == Some(&1.0) { s.outputs() } else { s.loads_and_motion() };
         it += o.newton_iterations;
         up += o.frame_updates;
     }

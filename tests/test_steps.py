@@ -64,3 +64,27 @@ def test_irregular_grid_within_discretization_error(instance):
         err_c = np.max(np.abs(c[ic, j] - a[ia, j]))
         err_b = np.max(np.abs(b[ia, j] - a[ia, j]))
         assert err_c <= err_b + 1e-9 * scale, (n, err_c, err_b)
+
+
+def test_energies_read_apart_from_the_loads_are_the_current_ones(instance):
+    """The FMU computes the energies and momenta (the costly part of the outputs) only when they are
+    read. Read in their own fmi2GetReal, every 7th step of a run that otherwise reads only the loads,
+    they equal, bit for bit, those of a run that reads everything at every step; and they move from
+    step to step, so a stale value would show."""
+    loads = ["tip.x1", "root.F1", "root.M2"]
+    energies = ["energy.kinetic", "energy.strain", "rotor.angular_momentum", "blade.inertia_x1"]
+    a, b = instance(), instance()
+    a.initialize()
+    b.initialize()
+    t, h, seen = 0.0, 0.02, []
+    for k in range(1, 50):
+        for inst in (a, b):
+            inst.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        want = a.get_reals(loads + energies)
+        assert b.get_reals(loads) == want[:len(loads)]
+        if k % 7 == 0:
+            got = b.get_reals(energies)
+            assert got == want[len(loads):], (k, got, want)
+            seen.append(got)
+    assert all(seen[i][0] != seen[i + 1][0] for i in range(len(seen) - 1))

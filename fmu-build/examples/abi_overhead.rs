@@ -33,7 +33,7 @@ fn instance(params: &[(&str, i32)]) -> *mut std::ffi::c_void {
 
 fn main() {
     let steps: usize = std::env::args().nth(1).map(|s| s.parse().unwrap()).unwrap_or(2000);
-    let outputs: Vec<u32> = VARIABLES.iter().filter(|v| matches!(v.binding, Binding::Output(_))).map(|v| v.vr).collect();
+    let outputs: Vec<u32> = VARIABLES.iter().filter(|v| matches!(v.binding, Binding::Output(_) | Binding::Diagnostic(_))).map(|v| v.vr).collect();
     let inputs: Vec<u32> = VARIABLES.iter().filter(|v| matches!(v.binding, Binding::Input { .. })).map(|v| v.vr).collect();
     let mut values = vec![0.0; outputs.len()];
     let zeros = vec![0.0; inputs.len()];

@@ -113,7 +113,7 @@ impl Instance {
         if let Some(scene) = self.core.scene.as_mut() {
             scene.set_initial_inputs(&inputs).map_err(|e| e.to_string())?;
         }
-        self.core.outputs = None;
+        self.core.clear_outputs();
         self.core.state = MachineState::StepComplete;
         Ok(())
     }
@@ -136,7 +136,7 @@ impl Instance {
             self.log.info(&format!("scene built: {} generalized coordinates", scene.n_dof()));
         }
         self.core.scene = Some(scene);
-        self.core.outputs = None;
+        self.core.clear_outputs();
         Ok(())
     }
 
@@ -168,8 +168,16 @@ impl Instance {
 
     fn ensure_outputs(&mut self, what: &str) -> Result<(), String> {
         if self.core.outputs.is_none() {
-            let o = self.ensure_scene(what)?.outputs();
+            let o = self.ensure_scene(what)?.loads_and_motion();
             self.core.outputs = Some(o);
+        }
+        Ok(())
+    }
+
+    fn ensure_diagnostics(&mut self, what: &str) -> Result<(), String> {
+        if self.core.diagnostics.is_none() {
+            let d = self.ensure_scene(what)?.diagnostics();
+            self.core.diagnostics = Some(d);
         }
         Ok(())
     }
@@ -198,7 +206,7 @@ impl Instance {
         }
         match result {
             Ok(()) => {
-                self.core.outputs = None;
+                self.core.clear_outputs();
                 Ok(())
             }
             Err(e) => {
@@ -235,21 +243,26 @@ impl Instance {
         ty: VarType,
         read: impl Fn(&Variable, &Core) -> T,
     ) -> Result<(), String> {
-        let mut needs = None;
+        // The first variable that needs each of: the scene, its outputs, its diagnostics.
+        let (mut scene, mut outputs, mut diagnostics) = (None, None, None);
         for &vr in vrs {
             let v = lookup(vr, ty)?;
-            match v.binding {
-                Binding::Output(_) | Binding::OutputInteger(_) => needs = Some((v.name, true)),
-                Binding::Calculated(_) if needs.is_none() => needs = Some((v.name, false)),
-                _ => {}
-            }
+            let need = match v.binding {
+                Binding::Output(_) | Binding::OutputInteger(_) => &mut outputs,
+                Binding::Diagnostic(_) => &mut diagnostics,
+                Binding::Calculated(_) => &mut scene,
+                _ => continue,
+            };
+            need.get_or_insert(v.name);
         }
-        match needs {
-            Some((name, true)) => self.ensure_outputs(name)?,
-            Some((name, false)) => {
-                self.ensure_scene(name)?;
-            }
-            None => {}
+        if let Some(name) = scene {
+            self.ensure_scene(name)?;
+        }
+        if let Some(name) = outputs {
+            self.ensure_outputs(name)?;
+        }
+        if let Some(name) = diagnostics {
+            self.ensure_diagnostics(name)?;
         }
         for (slot, &vr) in out.iter_mut().zip(vrs) {
             *slot = read(lookup(vr, ty)?, &self.core);
@@ -262,6 +275,7 @@ impl Instance {
             Binding::Real { get, .. } => get(&c.params),
             Binding::Input { get, .. } => get(&c.inputs),
             Binding::Output(get) => get(c.outputs.as_ref().expect("ensured")),
+            Binding::Diagnostic(get) => get(c.diagnostics.as_ref().expect("ensured")),
             _ => unreachable!("not a Real binding"),
         })
     }
@@ -339,7 +353,7 @@ impl Instance {
         if params_changed {
             // A scene built early in initializationMode no longer matches the parameters.
             self.core.scene = None;
-            self.core.outputs = None;
+            self.core.clear_outputs();
         }
         Ok(())
     }
@@ -402,6 +416,7 @@ impl Instance {
 mod tests {
     use super::*;
     use crate::fmi2::variables::by_name;
+    use crate::scene::{Inputs, SceneConfig};
 
     fn instance() -> Instance {
         Instance::new(Logger::silent("t"), guid(), Some("file:///nonexistent/resources"))
@@ -478,6 +493,47 @@ mod tests {
         let e = i.exit_initialization_mode().unwrap_err();
         assert!(e.contains("'modes'"), "{e}");
         assert_eq!(i.core.state, MachineState::InitializationMode);
+    }
+
+    /// The energies, read alone, in one call with the loads or after steps whose loads were read
+    /// without them, are those of the current state, as `Scene::outputs` gives them for a scene
+    /// stepped alongside: the diagnostics are computed when first read and forgotten at every step
+    /// (a value one step old differs from the current one by ~1e-3 of itself here).
+    #[test]
+    fn diagnostics_are_computed_when_read_and_forgotten_at_each_step() {
+        let started = || {
+            let mut i = instance();
+            i.enter_initialization_mode().unwrap();
+            i.exit_initialization_mode().unwrap();
+            i
+        };
+        let (mut alone, mut together, mut seldom) = (started(), started(), started());
+        let mut scene = Scene::new(&SceneConfig::default()).unwrap();
+        let names = ["energy.kinetic", "energy.strain", "rotor.angular_momentum", "blade.inertia_x1", "tip.x1"];
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        let h = 0.02;
+        for k in 0..40 {
+            let t = k as f64 * h;
+            for i in [&mut alone, &mut together, &mut seldom] {
+                i.do_step(t, h).unwrap();
+            }
+            scene.advance(h, &Inputs::default()).unwrap();
+            let o = scene.outputs();
+            let want = [o.kinetic_energy, o.strain_energy, o.angular_momentum, o.inertia_x1, o.tip[0]];
+            let mut tip = [0.0];
+            alone.get_real(&vrs[4..], &mut tip).unwrap();
+            let mut got = [0.0; 5];
+            alone.get_real(&vrs[..4], &mut got[..4]).unwrap();
+            got[4] = tip[0];
+            assert_eq!(got, want, "read alone, step {k}");
+            together.get_real(&vrs, &mut got).unwrap();
+            assert_eq!(got, want, "read together, step {k}");
+            seldom.get_real(&vrs[4..], &mut tip).unwrap();
+            if k % 13 == 12 {
+                seldom.get_real(&vrs[..4], &mut got[..4]).unwrap();
+                assert_eq!(got[..4], want[..4], "read after steps without them, step {k}");
+            }
+        }
     }
 
     #[test]

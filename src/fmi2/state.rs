@@ -1,6 +1,6 @@
 //! The FMI state machine and the FMU state: what an instance holds, and its serialized form.
 
-use crate::scene::{Inputs, Outputs, Scene};
+use crate::scene::{Diagnostics, Inputs, Outputs, Scene};
 
 use super::variables::{Binding, Params, VARIABLES, Value};
 
@@ -67,8 +67,11 @@ pub struct Core {
     pub stop_time: Option<f64>,
     /// Built at ExitInitializationMode (or earlier, when outputs are read in initializationMode).
     pub scene: Option<Scene>,
-    /// `scene.outputs()` at the current time, computed on the first Get* after a step.
+    /// `scene.loads_and_motion()` at the current time, computed on the first Get* of one after a step.
     pub outputs: Option<Outputs>,
+    /// `scene.diagnostics()` at the current time, computed on the first Get* of one after a step (most
+    /// of an output's cost, which a master that reads no energies does not pay).
+    pub diagnostics: Option<Diagnostics>,
 }
 
 impl Core {
@@ -81,7 +84,13 @@ impl Core {
             stop_time: None,
             scene: None,
             outputs: None,
+            diagnostics: None,
         }
+    }
+    /// Forgets the outputs computed at the current time (after a step, or when the scene changes).
+    pub fn clear_outputs(&mut self) {
+        self.outputs = None;
+        self.diagnostics = None;
     }
     /// The FMU time.
     pub fn time(&self) -> f64 {

@@ -4,7 +4,7 @@
 //! A parameter is bound to a field of [`Params`]: adding one is one line in the table (its start value is
 //! read from `SceneConfig::default()`, so the XML and the binary cannot disagree).
 
-use crate::scene::{FrameOutput, Inputs, Outputs, Reduction, RootJoint, Scene, SceneConfig};
+use crate::scene::{Diagnostics, FrameOutput, Inputs, Outputs, Reduction, RootJoint, Scene, SceneConfig};
 
 /// Every parameter value of an instance, as set through the FMI. All but `blade_file` live in the
 /// solver's own configuration (the blade path is resolved against the resources directory when the
@@ -64,6 +64,8 @@ pub enum Binding {
     Input { get: fn(&Inputs) -> f64, set: fn(&mut Inputs, f64) },
     /// A Real output of the scene.
     Output(fn(&Outputs) -> f64),
+    /// A Real output from the scene's mass integrals (`Scene::diagnostics`), computed only when read.
+    Diagnostic(fn(&Diagnostics) -> f64),
     /// An Integer output of the scene (discrete).
     OutputInteger(fn(&Outputs) -> i64),
     /// An Integer calculatedParameter of the built scene.
@@ -178,7 +180,7 @@ pub fn format_real(v: f64) -> String {
 impl Variable {
     pub fn var_type(&self) -> VarType {
         match self.binding {
-            Binding::Real { .. } | Binding::Input { .. } | Binding::Output(_) => VarType::Real,
+            Binding::Real { .. } | Binding::Input { .. } | Binding::Output(_) | Binding::Diagnostic(_) => VarType::Real,
             Binding::Integer { .. } | Binding::OutputInteger(_) | Binding::Calculated(_) => VarType::Integer,
             Binding::Boolean { .. } => VarType::Boolean,
             Binding::String { .. } => VarType::String,
@@ -191,7 +193,7 @@ impl Variable {
             }
             Binding::Calculated(_) => Causality::CalculatedParameter,
             Binding::Input { .. } => Causality::Input,
-            Binding::Output(_) | Binding::OutputInteger(_) => Causality::Output,
+            Binding::Output(_) | Binding::Diagnostic(_) | Binding::OutputInteger(_) => Causality::Output,
         }
     }
     pub fn variability(&self) -> Variability {
@@ -299,6 +301,9 @@ macro_rules! input {
 macro_rules! output {
     ($o:ident => $e:expr) => { Binding::Output(|$o| $e) };
 }
+macro_rules! diagnostic {
+    ($d:ident => $e:expr) => { Binding::Diagnostic(|$d| $e) };
+}
 
 const fn var(
     name: &'static str,
@@ -375,11 +380,11 @@ pub static VARIABLES: &[Variable] = &[
     var("root.M3", 44, NM, Range::ANY, "Moment the blade exerts on the hub about the root point, fixed-frame x3", output!(o => o.root_moment[2])),
     var("root.M_flap", 45, NM, Range::ANY, "Root flapwise bending moment, about the root frame's x2 axis", output!(o => o.root_m_flap)),
     var("root.M_edge", 46, NM, Range::ANY, "Root edgewise bending moment, about the root frame's x1 axis", output!(o => o.root_m_edge)),
-    var("energy.kinetic", 47, J, Range::ANY, "Kinetic energy of the blade (and of the hub, hub_inertia)", output!(o => o.kinetic_energy)),
-    var("energy.strain", 48, J, Range::ANY, "Elastic strain energy, summed over the substructures", output!(o => o.strain_energy)),
+    var("energy.kinetic", 47, J, Range::ANY, "Kinetic energy of the blade (and of the hub, hub_inertia)", diagnostic!(d => d.kinetic_energy)),
+    var("energy.strain", 48, J, Range::ANY, "Elastic strain energy, summed over the substructures", diagnostic!(d => d.strain_energy)),
     var("work.external", 49, J, Range::ANY, "Work done by the external loads since t = 0", output!(o => o.external_work)),
     var("energy.damping", 50, J, Range::ANY, "Energy dissipated by structural damping since t = 0", output!(o => o.damping_work)),
-    var("rotor.angular_momentum", 51, Some("N.m.s"), Range::ANY, "Angular momentum about the rotor axis through the hub centre (x1 unless hub.x, hub.theta move it), the hub's included (hub_inertia)", output!(o => o.angular_momentum)),
+    var("rotor.angular_momentum", 51, Some("N.m.s"), Range::ANY, "Angular momentum about the rotor axis through the hub centre (x1 unless hub.x, hub.theta move it), the hub's included (hub_inertia)", diagnostic!(d => d.angular_momentum)),
     var("rotor.speed", 52, RADS, Range::ANY, "Rotor speed: the root's angular velocity about x1 (the hub's x1 when hub.theta turns it)", output!(o => o.rotor_speed)),
     var("rotor.azimuth", 53, RAD, Range::ANY, "Rotor azimuth: hinge angle about x1 in the hub's axes, unwrapped", output!(o => o.rotor_azimuth)),
     var("frame1.theta1", 54, RAD, Range::ANY, "Rotation pseudovector of the innermost moving frame, component 1", output!(o => frame(o, 0).theta[0])),
@@ -414,7 +419,7 @@ pub static VARIABLES: &[Variable] = &[
     var("blade_length", 81, M, Range::at_least(0.0), "Blade length for OpenFAST blade files given without a BeamDyn primary file; 0 = from the files", real!(cfg.blade_length)),
     var("tolerance", 82, NONE, Range::open(0.0, 1.0), "Accuracy asked of modes = 'auto': relative RMS error of tip.x1 and root.F1 against the full FE model with the same mesh, dt and alpha; auto keeps, per substructure, the fewest fixed-interface modes whose truncation estimate stays under tolerance / (number of reduced substructures). Unused otherwise (not the fmi2SetupExperiment tolerance)", real!(cfg.tolerance)),
     // ---- the three-blade rotor (issue 6, section 3) ----
-    var("blade.inertia_x1", 83, Some("kg.m2"), Range::ANY, "Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master's interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass); plus hub_inertia", output!(o => o.inertia_x1)),
+    var("blade.inertia_x1", 83, Some("kg.m2"), Range::ANY, "Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master's interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass); plus hub_inertia", diagnostic!(d => d.inertia_x1)),
     // ---- loads from an aerodynamic code (issue 6): load stations ----
     var("load_stations", 84, NONE, Range::ANY, "Radii of the load stations F_station[i], m from the blade root along the blade: at most 16 numbers, comma or space separated, strictly increasing, each on the blade. Empty: no stations (a nonzero F_station input is then an error)", string!(cfg.load_stations)),
     var("F_station[1].x1", 85, N, Range::ANY, "Point force at load station 1 (radius 1 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[0][0])),

@@ -4,7 +4,7 @@ pub mod config;
 pub mod outputs;
 
 pub use config::{BladeSource, Inputs, Reduction, RootJoint, SceneConfig, SceneLoad};
-pub use outputs::{FrameOutput, Outputs};
+pub use outputs::{Diagnostics, FrameOutput, Outputs};
 
 use crate::assembly::{End, Model, Partner, Row};
 use crate::beam::BladeTable;
@@ -535,7 +535,18 @@ impl Scene {
         s.azimuth = prev + d;
     }
 
+    /// Every output: `loads_and_motion` with its `diagnostics`.
     pub fn outputs(&self) -> Outputs {
+        let mut o = self.loads_and_motion();
+        o.set_diagnostics(&self.diagnostics());
+        o
+    }
+
+    /// The outputs without the mass integrals of `diagnostics` (kinetic_energy, strain_energy,
+    /// angular_momentum and inertia_x1 are NaN, not computed): the loads, the motion and the
+    /// solver's counts, at about a third of the cost of `outputs` (callgrind, Section 5, 33-DOF
+    /// model: 3.5 k instructions against 11 k), for a caller that reads no energies.
+    pub fn loads_and_motion(&self) -> Outputs {
         let s = &self.state;
         let m = &self.sys.model;
         let nb = m.bodies.len();
@@ -566,6 +577,43 @@ impl Scene {
                 _ => {}
             }
         }
+        let (lp, lf) = self.sys.load_point_force(s);
+        let frames = s.frames.iter().map(|f| FrameOutput { theta: spurrier(&f.r).into(), omega: f.omega.into(), alpha: f.alpha.into() }).collect();
+        Outputs {
+            time: s.t,
+            tip: tip.into(),
+            tip_flap: d.dot(&q.column(0)),
+            tip_edge: d.dot(&q.column(1)),
+            root_force: force.into(),
+            root_moment: moment.into(),
+            root_m_flap: moment.dot(&q.column(1)),
+            root_m_edge: -moment.dot(&q.column(0)),
+            kinetic_energy: f64::NAN,
+            strain_energy: f64::NAN,
+            external_work: s.work_ext,
+            damping_work: s.work_damp,
+            angular_momentum: f64::NAN,
+            rotor_speed: axis.dot(&wroot),
+            inertia_x1: f64::NAN,
+            rotor_azimuth: s.azimuth,
+            frames,
+            constraint_residual: s.residual,
+            newton_iterations: s.iterations,
+            frame_updates: s.updates,
+            frame_gap: s.gap,
+            load_point: lp.into(),
+            load_force: lf.into(),
+        }
+    }
+
+    /// The outputs from the mass integrals (`Substructure::moments`): kinetic and strain energy,
+    /// angular momentum about the rotor axis and the rigid inertia about it.
+    pub fn diagnostics(&self) -> Diagnostics {
+        let s = &self.state;
+        let m = &self.sys.model;
+        let pose = s.hub_pose();
+        // The rotor axis: the hub's x1, through the hub centre.
+        let axis = pose.r * Vector3::x();
         let (mut ke, mut se, mut h1, mut inertia_x1) = (0.0, 0.0, 0.0, 0.0);
         for (k, b) in m.bodies.iter().enumerate() {
             let f = &s.frames[k];
@@ -584,37 +632,14 @@ impl Scene {
         }
         // The rigid hub of the hinge turns with the root triad (`System::add_hub_inertia`).
         let j_hub = self.cfg.hub_inertia;
-        let w1 = axis.dot(&wroot);
-        ke += 0.5 * j_hub * w1 * w1;
-        h1 += j_hub * w1;
-        inertia_x1 += j_hub;
-        let (lp, lf) = self.sys.load_point_force(s);
-        let frames = s.frames.iter().map(|f| FrameOutput { theta: spurrier(&f.r).into(), omega: f.omega.into(), alpha: f.alpha.into() }).collect();
-        Outputs {
-            time: s.t,
-            tip: tip.into(),
-            tip_flap: d.dot(&q.column(0)),
-            tip_edge: d.dot(&q.column(1)),
-            root_force: force.into(),
-            root_moment: moment.into(),
-            root_m_flap: moment.dot(&q.column(1)),
-            root_m_edge: -moment.dot(&q.column(0)),
-            kinetic_energy: ke,
-            strain_energy: se,
-            external_work: s.work_ext,
-            damping_work: s.work_damp,
-            angular_momentum: h1,
-            rotor_speed: axis.dot(&wroot),
-            inertia_x1,
-            rotor_azimuth: s.azimuth,
-            frames,
-            constraint_residual: s.residual,
-            newton_iterations: s.iterations,
-            frame_updates: s.updates,
-            frame_gap: s.gap,
-            load_point: lp.into(),
-            load_force: lf.into(),
+        if j_hub > 0.0 {
+            let root_m = self.sys.motion(0, &m.bodies[0].node_a, 0.0, s);
+            let w1 = axis.dot(&s.frames[0].point_rotation(&root_m).1);
+            ke += 0.5 * j_hub * w1 * w1;
+            h1 += j_hub * w1;
+            inertia_x1 += j_hub;
         }
+        Diagnostics { kinetic_energy: ke, strain_energy: se, angular_momentum: h1, inertia_x1 }
     }
 
     /// The complete dynamic state as numbers (for FMU state serialization).

@@ -64,3 +64,27 @@ pub struct Outputs {
     /// Total point force there (Eq. 55 load plus `F_ext`), fixed frame, N.
     pub load_force: [f64; 3],
 }
+
+/// The outputs formed from the mass integrals of the state (`Scene::diagnostics`), which most of an
+/// output's cost goes into; the ones `Scene::loads_and_motion` leaves NaN.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Diagnostics {
+    /// Kinetic energy, J.
+    pub kinetic_energy: f64,
+    /// Elastic strain energy ½ yᵀ Ke y summed over substructures, J.
+    pub strain_energy: f64,
+    /// Angular momentum about the rotor axis, N m s.
+    pub angular_momentum: f64,
+    /// Rigid inertia about the rotor axis in the current shape, kg m² (`Outputs::inertia_x1`).
+    pub inertia_x1: f64,
+}
+
+impl Outputs {
+    /// Puts `d` into the fields it holds.
+    pub fn set_diagnostics(&mut self, d: &Diagnostics) {
+        self.kinetic_energy = d.kinetic_energy;
+        self.strain_energy = d.strain_energy;
+        self.angular_momentum = d.angular_momentum;
+        self.inertia_x1 = d.inertia_x1;
+    }
+}

@@ -1,11 +1,13 @@
 //! Products of a small dense matrix with two or three columns, y = A X, for the frame updates of
 //! reduced bodies through their FE nodes (A the basis, 66 × 15 on the paper's mesh, and its
-//! projector P, 15 × 66).
+//! projector P, 15 × 66: the whole of P's padded column in registers, 1.4 k instructions a product
+//! with two columns against 1.9 k for four rows at a time of P stored by rows, which reduced each
+//! row's four lanes at the end; callgrind, Section 5).
 //!
 //! faer's `matmul` spends about 3 k instructions on a 66 × 15 by 15 × 3 product: a third of that
 //! in dispatch and packing decisions made again at every call (callgrind, Section 5 scene). Here the
 //! matrix is stored once column-major with every column padded to a multiple of four rows, so that
-//! the kernel is a fixed register block of rows (three vectors of four) times the columns of X,
+//! the kernel is a fixed register block of rows (up to twelve vectors of four) times the columns of X,
 //! compiled for AVX2 + FMA and picked at run time as in `profile`.
 
 use faer::MatRef;
@@ -75,8 +77,8 @@ impl PaddedMat {
         assert!(C > 0 && x.iter().all(|c| c.len() >= self.cols) && out.len() >= C * self.ld);
         let x = x.map(|c| &c[..self.cols]);
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU has the features the function is compiled for.
+        if C <= 3 && std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the features the function is compiled for; C ≤ 3.
             return unsafe { mul_cols_avx::<C>(&self.val, self.ld, x, out) };
         }
         mul_cols_imp::<false, C>(&self.val, self.ld, x, out)
@@ -120,36 +122,59 @@ unsafe fn transpose_mul8_avx(val: &[f64], ld: usize, cols: usize, c: &[f64; 8], 
     }
 }
 
-/// `mul_cols_imp` in AVX2 + FMA intrinsics, blocks of 12 rows (three registers per column of X),
-/// the same order of operations.
+/// `mul_cols_imp` in AVX2 + FMA intrinsics, the same order of operations: blocks of as many rows as
+/// twelve accumulators hold (48 rows for one column of X, 24 for two; 12 for three), the rest in one
+/// block. A block reads each entry of A once, as an operand of its FMAs, and broadcasts each x_j
+/// once: the projector P (16 or 20 padded rows) against two columns is one block.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn mul_cols_avx<const C: usize>(val: &[f64], ld: usize, x: [&[f64]; C], out: &mut [f64]) {
-    use std::arch::x86_64::*;
     let cols = x[0].len();
-    assert!(ld % 4 == 0 && x.iter().all(|c| c.len() == cols) && val.len() >= cols * ld && out.len() >= C * ld);
+    assert!((1..=3).contains(&C) && ld % 4 == 0 && x.iter().all(|c| c.len() == cols) && val.len() >= cols * ld && out.len() >= C * ld);
+    // Twelve accumulators, but nine for three columns: twelve, with their three broadcasts and the
+    // entries of A, spilled to the stack (16 registers).
+    let qmax = if C == 3 { 3 } else { 12 / C };
     let mut r0 = 0;
     while r0 < ld {
-        let q = if r0 + 12 <= ld { 3 } else { 1 };
-        let mut acc = [[_mm256_setzero_pd(); 3]; C];
-        for j in 0..cols {
-            // SAFETY (all pointer reads): j < cols, r0 + 4q ≤ ld (asserted sizes).
-            let col = unsafe { val.as_ptr().add(j * ld + r0) };
-            let a: [__m256d; 3] = std::array::from_fn(|k| if k < q { unsafe { _mm256_loadu_pd(col.add(4 * k)) } } else { _mm256_setzero_pd() });
-            for c in 0..C {
-                let xc = _mm256_set1_pd(unsafe { *x[c].get_unchecked(j) });
-                for k in 0..q {
-                    acc[c][k] = _mm256_fmadd_pd(a[k], xc, acc[c][k]);
-                }
-            }
-        }
-        for c in 0..C {
-            for k in 0..q {
-                // SAFETY: c ld + r0 + 4k + 4 ≤ C ld ≤ out.len().
-                unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(c * ld + r0 + 4 * k), acc[c][k]) };
+        let q = ((ld - r0) / 4).min(qmax);
+        // SAFETY: r0 + 4q ≤ ld, and the sizes are asserted.
+        unsafe {
+            match q {
+                1 => block_avx::<C, 1>(val, ld, r0, x, out),
+                2 => block_avx::<C, 2>(val, ld, r0, x, out),
+                3 => block_avx::<C, 3>(val, ld, r0, x, out),
+                4 => block_avx::<C, 4>(val, ld, r0, x, out),
+                5 => block_avx::<C, 5>(val, ld, r0, x, out),
+                6 => block_avx::<C, 6>(val, ld, r0, x, out),
+                _ => block_avx::<C, 12>(val, ld, r0, x, out),
             }
         }
         r0 += 4 * q;
+    }
+}
+
+/// Rows r0 .. r0 + 4Q of every output column of `mul_cols_avx`, C Q accumulators held over the
+/// whole sum (for C = 1 only Q = 12 is reached past 6).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn block_avx<const C: usize, const Q: usize>(val: &[f64], ld: usize, r0: usize, x: [&[f64]; C], out: &mut [f64]) {
+    use std::arch::x86_64::*;
+    let mut acc = [[_mm256_setzero_pd(); Q]; C];
+    for j in 0..x[0].len() {
+        // SAFETY (all pointer reads): j < cols, r0 + 4Q ≤ ld (the caller's bounds).
+        let col = unsafe { val.as_ptr().add(j * ld + r0) };
+        for c in 0..C {
+            let xc = _mm256_set1_pd(unsafe { *x[c].get_unchecked(j) });
+            for k in 0..Q {
+                acc[c][k] = _mm256_fmadd_pd(unsafe { _mm256_loadu_pd(col.add(4 * k)) }, xc, acc[c][k]);
+            }
+        }
+    }
+    for c in 0..C {
+        for k in 0..Q {
+            // SAFETY: c ld + r0 + 4k + 4 ≤ C ld ≤ out.len().
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(c * ld + r0 + 4 * k), acc[c][k]) };
+        }
     }
 }
 
@@ -252,120 +277,6 @@ unsafe fn gemv_block_avx<const Q: usize>(val: &[f64], ld: usize, r0: usize, x: &
     }
 }
 
-/// Row-major matrix whose rows are padded with zero columns to `ld`, a multiple of four: for a wide
-/// matrix (P, 15 × 66), whose short columns would leave a column kernel mostly loop overhead.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PaddedRows {
-    rows: usize,
-    cols: usize,
-    ld: usize,
-    val: Vec<f64>,
-}
-
-impl PaddedRows {
-    pub fn from_faer(a: MatRef<'_, f64>) -> Self {
-        let (rows, cols) = (a.nrows(), a.ncols());
-        let ld = cols.div_ceil(4) * 4;
-        let mut val = vec![0.0; ld * rows];
-        for i in 0..rows {
-            for j in 0..cols {
-                val[i * ld + j] = a[(i, j)];
-            }
-        }
-        PaddedRows { rows, cols, ld, val }
-    }
-
-    pub fn rows(&self) -> usize {
-        self.rows
-    }
-
-    /// Entries each x_c of `mul_cols` must have: `cols` rounded up to a multiple of four.
-    pub fn ld(&self) -> usize {
-        self.ld
-    }
-
-    /// out[c rows + i] = (A x_c)_i. The x_c carry `ld` entries, those past `cols` finite (they
-    /// meet the zero padding).
-    ///
-    /// # Panics
-    /// If an x_c has fewer than `ld` entries or out fewer than C rows.
-    pub fn mul_cols<const C: usize>(&self, x: [&[f64]; C], out: &mut [f64]) {
-        assert!(C > 0 && x.iter().all(|c| c.len() >= self.ld) && out.len() >= C * self.rows);
-        let x = x.map(|c| &c[..self.ld]);
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU has the features the function is compiled for.
-            return unsafe { rows_avx::<C>(&self.val, self.rows, self.ld, x, out) };
-        }
-        rows_imp::<false, C>(&self.val, self.rows, self.ld, x, out)
-    }
-}
-
-/// `rows_imp` in AVX2 + FMA intrinsics (compiled from `rows_imp`, the lanes came out shuffled
-/// across registers at twice the instructions), with the same order of operations.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn rows_avx<const C: usize>(val: &[f64], rows: usize, ld: usize, x: [&[f64]; C], out: &mut [f64]) {
-    use std::arch::x86_64::*;
-    assert!(val.len() >= rows * ld && ld % 4 == 0 && x.iter().all(|c| c.len() >= ld) && out.len() >= C * rows);
-    let mut i = 0;
-    while i < rows {
-        let r = (rows - i).min(4);
-        // SAFETY (all pointer reads): rows i + k < rows, entries < ld of each (asserted), and the x_c
-        // hold ld entries.
-        let p: [*const f64; 4] = std::array::from_fn(|k| unsafe { val.as_ptr().add((i + k.min(r - 1)) * ld) });
-        let mut acc = [[_mm256_setzero_pd(); 4]; C];
-        for q in (0..ld).step_by(4) {
-            let pv: [__m256d; 4] = std::array::from_fn(|k| unsafe { _mm256_loadu_pd(p[k].add(q)) });
-            for c in 0..C {
-                let xv = unsafe { _mm256_loadu_pd(x[c].as_ptr().add(q)) };
-                for k in 0..4 {
-                    acc[c][k] = _mm256_fmadd_pd(pv[k], xv, acc[c][k]);
-                }
-            }
-        }
-        for c in 0..C {
-            for k in 0..r {
-                // (a0 + a2) + (a1 + a3), as `rows_imp` reduces.
-                let h = _mm_add_pd(_mm256_castpd256_pd128(acc[c][k]), _mm256_extractf128_pd::<1>(acc[c][k]));
-                out[c * rows + i + k] = _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
-            }
-        }
-        i += 4;
-    }
-}
-
-/// Four rows at a time, each load of an x_c chunk serving the four; one set of four lanes per row
-/// and column, reduced once.
-#[inline(always)]
-fn rows_imp<const FMA: bool, const C: usize>(val: &[f64], rows: usize, ld: usize, x: [&[f64]; C], out: &mut [f64]) {
-    let madd = |a: f64, b: f64, c: f64| if FMA { a.mul_add(b, c) } else { a * b + c };
-    let reduce = |a: [f64; 4]| (a[0] + a[2]) + (a[1] + a[3]);
-    let xs: [&[[f64; 4]]; C] = x.map(|c| c.as_chunks::<4>().0);
-    let mut i = 0;
-    while i < rows {
-        let r = (rows - i).min(4);
-        let mut acc = [[[0.0; 4]; 4]; C];
-        let p: [&[[f64; 4]]; 4] = std::array::from_fn(|k| val[(i + k.min(r - 1)) * ld..(i + k.min(r - 1) + 1) * ld].as_chunks::<4>().0);
-        for q in 0..ld / 4 {
-            for c in 0..C {
-                let xq = xs[c][q];
-                for k in 0..4 {
-                    for l in 0..4 {
-                        acc[c][k][l] = madd(p[k][q][l], xq[l], acc[c][k][l]);
-                    }
-                }
-            }
-        }
-        for c in 0..C {
-            for k in 0..r {
-                out[c * rows + i + k] = reduce(acc[c][k]);
-            }
-        }
-        i += 4;
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -391,10 +302,10 @@ mod tests {
     }
 
     /// Against faer's product, for row counts around the register blocks (every remainder of 4 and
-    /// of 12) and both compilations.
+    /// every block of 1 to 6 registers for two and three columns) and both compilations.
     #[test]
     fn agrees_with_faer() {
-        for (rows, cols) in [(1, 1), (4, 3), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2), (44, 44), (47, 44), (48, 5), (70, 9), (96, 3), (141, 4)] {
+        for (rows, cols) in [(1, 1), (4, 3), (7, 5), (10, 6), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2), (44, 44), (47, 44), (48, 5), (70, 9), (96, 3), (141, 4)] {
             let a = Mat::from_fn(rows, cols, |i, j| ((i * 31 + j * 17) as f64 * 0.37).sin());
             let x = Mat::from_fn(cols, 3, |i, c| ((i * 7 + c * 5) as f64 * 0.21).cos());
             let want = &a * &x;
@@ -417,26 +328,6 @@ mod tests {
             let mut out = vec![f64::NAN; 3 * p.ld()];
             mul_cols_imp::<false, 3>(&p.val, p.ld, [&cols3[0], &cols3[1], &cols3[2]], &mut out);
             check(&out, 3);
-            // The row-major kernel, its x padded with ones (they meet zero padding).
-            let pr = PaddedRows::from_faer(a.as_ref());
-            let padded: [Vec<f64>; 3] = std::array::from_fn(|c| (0..pr.ld()).map(|i| if i < cols { x[(i, c)] } else { 1.0 }).collect());
-            let check_rows = |out: &[f64], c_count: usize| {
-                for c in 0..c_count {
-                    for i in 0..rows {
-                        let w = want[(i, c)];
-                        assert!((out[c * rows + i] - w).abs() <= 1e-13 * cols as f64, "rows {rows} x {cols}, ({i}, {c}): {} vs {w}", out[c * rows + i]);
-                    }
-                }
-            };
-            let mut out = vec![f64::NAN; 3 * rows];
-            pr.mul_cols([&padded[0], &padded[1], &padded[2]], &mut out);
-            check_rows(&out, 3);
-            let mut out = vec![f64::NAN; 2 * rows];
-            pr.mul_cols([&padded[0], &padded[1]], &mut out);
-            check_rows(&out, 2);
-            let mut out = vec![f64::NAN; 2 * rows];
-            rows_imp::<false, 2>(&pr.val, rows, pr.ld, [&padded[0], &padded[1]], &mut out);
-            check_rows(&out, 2);
             // One column, the stride-padded layout `gemv` reads.
             let mut out = vec![f64::NAN; p.ld()];
             gemv(&p.val, p.ld(), &cols3[1], &mut out);

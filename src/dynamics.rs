@@ -411,7 +411,7 @@ impl System {
             .unzip();
         // FE nodal columns padded to four rows (`dense`).
         let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| (6 * b.mesh.nodes()).div_ceil(4) * 4).max().unwrap_or(0);
-        let nr = model.bodies.iter().map(|b| b.n).max().unwrap_or(0);
+        let nr = model.bodies.iter().map(|b| b.n.div_ceil(4) * 4).max().unwrap_or(0);
         let (fe_work, fe_out, red_work) = (vec![0.0; 3 * nf], vec![0.0; 3 * nf], vec![0.0; 3 * nr]);
         let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
@@ -868,8 +868,8 @@ impl System {
         // FE nodal values of (z, ż, z̈), one column each: y = A w for a reduced body (columns
         // `route.a.ld()` apart in `fe_work`), the body's own coordinates for an FE body.
         let route = self.nodal[k].as_ref();
-        // The re-expressed columns, `ldo` apart (P's padded row length for a reduced body).
-        let ldo = route.map_or(nf, |r| r.p.ld());
+        // The re-expressed columns, `ldo` apart (A's padded column length for a reduced body).
+        let ldo = route.map_or(nf, |r| r.a.ld());
         let (fe_work, fe_out) = (&mut self.fe_work[..], &mut self.fe_out[..3 * ldo]);
         // The displacements' map is a rigid shift, which P takes back exactly when P A = I
         // (`NodalRoute::shift`): then only ż' and z̈' go through the nodes.
@@ -915,20 +915,21 @@ impl System {
         let outs = [&mut s.z[off..off + n], &mut s.zd[off..off + n], &mut s.zdd[off..off + n]];
         match route {
             Some(route) => {
-                let w = &mut self.red_work[..];
+                // P's product columns, `ldw` apart.
+                let (w, ldw) = (&mut self.red_work[..], route.p.ld());
                 let (o0, rest) = fe_out.split_at(ldo);
                 let (o1, o2) = rest.split_at(ldo);
                 if nodal_z {
                     route.p.mul_cols([o0, o1, o2], w);
                     for (c, x) in outs.into_iter().enumerate() {
-                        x.copy_from_slice(&w[c * n..(c + 1) * n]);
+                        x.copy_from_slice(&w[c * ldw..c * ldw + n]);
                     }
                 } else {
                     let [z, zd, zdd] = outs;
                     route.shift(&shift, &dtheta, z);
                     route.p.mul_cols([o1, o2], w);
                     zd.copy_from_slice(&w[..n]);
-                    zdd.copy_from_slice(&w[n..2 * n]);
+                    zdd.copy_from_slice(&w[ldw..ldw + n]);
                 }
             }
             None => {

@@ -4,14 +4,14 @@
 
 use super::Basis;
 use super::reexpress::{left_inverse_defect, projected_fields};
-use crate::dense::{PaddedMat, PaddedRows};
+use crate::dense::PaddedMat;
 use nalgebra::Vector3;
 
 /// A and P stored for `PaddedMat`'s products, and the projected rigid shifts.
 #[derive(Debug, Clone)]
 pub struct NodalRoute {
     pub a: PaddedMat,
-    pub p: PaddedRows,
+    pub p: PaddedMat,
     /// P ρ for the six unit rigid shifts ρ (translation e_a; rotation Δθ = e_a about the frame
     /// origin, which moves node s3 e3 by e_a × s3 e3 and turns it by e_a), when P A = I to 1e-12.
     /// The displacements then come back as z' = P (A z − ρ) = z − P ρ without a product with P.
@@ -40,7 +40,7 @@ impl NodalRoute {
             };
             [p_t[0].clone(), p_t[1].clone(), p_t[2].clone(), rot(0), rot(1), rot(2)]
         });
-        NodalRoute { a: PaddedMat::from_faer(basis.a.as_ref()), p: PaddedRows::from_faer(basis.projector.as_ref()), rigid }
+        NodalRoute { a: PaddedMat::from_faer(basis.a.as_ref()), p: PaddedMat::from_faer(basis.projector.as_ref()), rigid }
     }
 
     /// Whether `shift` holds: P A = I, so that P takes a rigid shift of the nodes back exactly.

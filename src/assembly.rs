@@ -349,22 +349,69 @@ impl Model {
 }
 
 /// The frame-dependent matrices of one body: C = C0 + 2G (Eq. 14) and K = Ke + Ġ + D + Kg.
+///
+/// For a reduced body whose constant terms are exactly symmetric (M, C0, Ke, Kg, the S_pp and
+/// S_pq + S_qp) or antisymmetric (the S_pq − S_qp of G and Ġ), C and K are stored transposed, formed
+/// with the antisymmetric terms' signs turned, so that M ÿ + C ẏ + K y reads every stored row as a
+/// column (`ProfileMatrix::mul_add3_transposed`: 0.7 k instructions a residual at n = 15, 18
+/// against 2.1 k for the row kernel).
 #[derive(Debug, Clone)]
 pub struct BodyMatrices {
-    pub c: ProfileMatrix,
-    pub k: ProfileMatrix,
+    c: ProfileMatrix,
+    k: ProfileMatrix,
+    /// C and K hold their transposes.
+    transposed: bool,
 }
 
 impl BodyMatrices {
     pub fn new(b: &Substructure) -> Self {
-        BodyMatrices { c: b.mass.clone(), k: b.mass.clone() }
+        let sym = [&b.mass, &b.c0, &b.ke, &b.kg_unit].into_iter().chain(&b.s_diag).chain(&b.s_sym).all(|m| m.is_exactly_symmetric(1.0));
+        let transposed = b.mass.dim() <= 20 && sym && b.s_skew.iter().all(|m| m.is_exactly_symmetric(-1.0));
+        BodyMatrices { c: b.mass.clone(), k: b.mass.clone(), transposed }
+    }
+
+    /// Whether C and K are stored transposed and the products read them by columns.
+    pub fn reads_by_columns(&self) -> bool {
+        self.transposed
+    }
+
+    /// C's diagonal entry i.
+    pub fn c_diag(&self, i: usize) -> f64 {
+        self.c.get(i, i)
+    }
+
+    /// K's diagonal entry i.
+    pub fn k_diag(&self, i: usize) -> f64 {
+        self.k.get(i, i)
+    }
+
+    /// f(i, j, C[i, j]) in `ProfileMatrix::for_each`'s order.
+    pub fn for_each_c(&self, f: impl FnMut(usize, usize, f64)) {
+        if self.transposed { self.c.for_each_transposed(f) } else { self.c.for_each(f) }
+    }
+
+    /// f(i, j, K[i, j]) in `ProfileMatrix::for_each`'s order.
+    pub fn for_each_k(&self, f: impl FnMut(usize, usize, f64)) {
+        if self.transposed { self.k.for_each_transposed(f) } else { self.k.for_each(f) }
+    }
+
+    /// r −= M ÿ + C ẏ + K y.
+    pub fn sub_products(&self, b: &Substructure, (y, yd, ydd): (&[f64], &[f64], &[f64]), r: &mut [f64]) {
+        if self.transposed {
+            // Mᵀ = M exactly.
+            ProfileMatrix::mul_add3_transposed(-1.0, (&b.mass, ydd), (&self.c, yd), (&self.k, y), r);
+        } else {
+            ProfileMatrix::mul_add3(-1.0, (&b.mass, ydd), (&self.c, yd), (&self.k, y), r);
+        }
     }
 
     /// Forms C and K for the frame's ω, α; the geometric stiffness uses Ω² = ω1² + ω2² (Eq. 9).
     pub fn form(&mut self, b: &Substructure, f: &Frame, geometric_stiffness: bool) {
-        let g = Substructure::gyroscopic_terms(&f.omega);
+        // The transposes take the antisymmetric terms with the other sign.
+        let t = if self.transposed { -1.0 } else { 1.0 };
+        let g = Substructure::gyroscopic_terms(&f.omega).map(|v| t * v);
         self.c.set_lincomb(&[(1.0, &b.c0), (2.0 * g[0], &b.s_skew[0]), (2.0 * g[1], &b.s_skew[1]), (2.0 * g[2], &b.s_skew[2])]);
-        let gd = Substructure::gyroscopic_terms(&f.alpha);
+        let gd = Substructure::gyroscopic_terms(&f.alpha).map(|v| t * v);
         let (d, s) = Substructure::centrifugal_softening_terms(&f.omega);
         let om2 = if geometric_stiffness { f.omega[0].powi(2) + f.omega[1].powi(2) } else { 0.0 };
         self.k.set_lincomb(&[

@@ -411,8 +411,8 @@ impl System {
             .unzip();
         // FE nodal columns padded to four rows (`dense`).
         let nf = model.bodies.iter().zip(&reexpress).filter(|(_, r)| r.is_none()).map(|(b, _)| (6 * b.mesh.nodes()).div_ceil(4) * 4).max().unwrap_or(0);
-        let nr = model.bodies.iter().map(|b| b.n.div_ceil(4) * 4).max().unwrap_or(0);
-        let (fe_work, fe_out, red_work) = (vec![0.0; 3 * nf], vec![0.0; 3 * nf], vec![0.0; 3 * nr]);
+        let nr = nodal.iter().flatten().map(|r| r.work_len(3)).max().unwrap_or(0);
+        let (fe_work, fe_out, red_work) = (vec![0.0; 3 * nf], vec![0.0; 3 * nf], vec![0.0; nr]);
         let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
         let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), reexpress, nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
@@ -607,7 +607,7 @@ impl System {
             let mut diag = 0.0;
             for (k, b) in self.model.bodies.iter().enumerate() {
                 for i in 0..b.n {
-                    diag += (am * b.mass.get(i, i) + ac * self.mats[k].c.get(i, i) + ak * self.mats[k].k.get(i, i)).abs();
+                    diag += (am * b.mass.get(i, i) + ac * self.mats[k].c_diag(i) + ak * self.mats[k].k_diag(i)).abs();
                 }
             }
             self.cscale = diag / nd as f64;
@@ -619,11 +619,11 @@ impl System {
             let rk = &mut r[off..off + b.n];
             b.add_inertial_load(&f.ac_local(), &f.omega, &f.alpha, &(f.r.transpose() * g), rk);
             let (y, yd, ydd) = (self.model.body_slice(k, &s.z), self.model.body_slice(k, &s.zd), self.model.body_slice(k, &s.zdd));
-            crate::profile::ProfileMatrix::mul_add3(-1.0, (&b.mass, ydd), (&self.mats[k].c, yd), (&self.mats[k].k, y), rk);
+            self.mats[k].sub_products(b, (y, yd, ydd), rk);
             if assemble {
                 b.mass.for_each(|_, _, v| kkt.add(am * v));
-                self.mats[k].c.for_each(|_, _, v| kkt.add(ac * v));
-                self.mats[k].k.for_each(|_, _, v| kkt.add(ak * v));
+                self.mats[k].for_each_c(|_, _, v| kkt.add(ac * v));
+                self.mats[k].for_each_k(|_, _, v| kkt.add(ak * v));
             }
         }
         self.add_external(s.t, &s.frames, inputs, &mut r[..nd]);
@@ -915,21 +915,15 @@ impl System {
         let outs = [&mut s.z[off..off + n], &mut s.zd[off..off + n], &mut s.zdd[off..off + n]];
         match route {
             Some(route) => {
-                // P's product columns, `ldw` apart.
-                let (w, ldw) = (&mut self.red_work[..], route.p.ld());
+                let w = &mut self.red_work[..];
                 let (o0, rest) = fe_out.split_at(ldo);
                 let (o1, o2) = rest.split_at(ldo);
                 if nodal_z {
-                    route.p.mul_cols([o0, o1, o2], w);
-                    for (c, x) in outs.into_iter().enumerate() {
-                        x.copy_from_slice(&w[c * ldw..c * ldw + n]);
-                    }
+                    route.project([o0, o1, o2], outs, w);
                 } else {
                     let [z, zd, zdd] = outs;
                     route.shift(&shift, &dtheta, z);
-                    route.p.mul_cols([o1, o2], w);
-                    zd.copy_from_slice(&w[..n]);
-                    zdd.copy_from_slice(&w[ldw..ldw + n]);
+                    route.project([o1, o2], [zd, zdd], w);
                 }
             }
             None => {

@@ -229,6 +229,46 @@ impl ProfileMatrix {
             }
         }
     }
+
+    /// `for_each` of the transpose of a full matrix: f(i, j, A[j, i]) in `for_each`'s order.
+    ///
+    /// # Panics
+    /// If the matrix is not full.
+    pub fn for_each_transposed(&self, mut f: impl FnMut(usize, usize, f64)) {
+        assert!(self.is_full(), "the transpose of a full matrix");
+        let n = self.n;
+        for i in 0..n {
+            for j in 0..n {
+                f(i, j, self.val[j * n + i]);
+            }
+        }
+    }
+
+    /// Full, and equal to its transpose (sign = 1) or to its negative (sign = −1) entry by entry,
+    /// bit for bit.
+    pub fn is_exactly_symmetric(&self, sign: f64) -> bool {
+        let n = self.n;
+        self.is_full() && (0..n).all(|i| (0..=i).all(|j| self.val[i * n + j] == sign * self.val[j * n + i]))
+    }
+
+    /// y += c · (Aᵀ x + Bᵀ u + Cᵀ v) for full A, B, C: each stored row read as a column,
+    /// Σ_j x_j A[j, :]; for n ≤ 20 with the whole of y in registers (no horizontal sums, which the row
+    /// kernel of `mul_add3` spends a third of its instructions on).
+    pub fn mul_add3_transposed(c: f64, a: (&ProfileMatrix, &[f64]), b: (&ProfileMatrix, &[f64]), d: (&ProfileMatrix, &[f64]), y: &mut [f64]) {
+        let n = a.0.n;
+        assert!([a.0, b.0, d.0].iter().all(|m| m.is_full() && m.n == n));
+        let t = [(&a.0.val[..], a.1), (&b.0.val[..], b.1), (&d.0.val[..], d.1)];
+        if simd::dense_tmul_add3(n, t, c, y) {
+            return;
+        }
+        for (m, x) in t {
+            for (j, xj) in x[..n].iter().enumerate() {
+                for (yi, v) in y[..n].iter_mut().zip(&m[j * n..(j + 1) * n]) {
+                    *yi += c * v * xj;
+                }
+            }
+        }
+    }
 }
 
 /// The kernels of the step, compiled twice: for the baseline and, chosen at run time, for AVX2 and
@@ -376,6 +416,76 @@ mod simd {
         }
         let _ = (n, t, c, y);
         false
+    }
+
+    /// y += c Σ_t A_tᵀ x_t for three full n × n row-major A_t, n ≤ 20 (`dense_cols_avx`); false, with
+    /// y untouched, otherwise or without the features.
+    pub fn dense_tmul_add3(n: usize, t: [(&[f64], &[f64]); 3], c: f64, y: &mut [f64]) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_fma() && (1..=20).contains(&n) {
+            assert!(t.iter().all(|(a, x)| a.len() >= n * n && x.len() >= n) && y.len() >= n);
+            // SAFETY: the CPU has the features; the sizes are asserted, 1 ≤ n ≤ 20.
+            unsafe {
+                match n.div_ceil(4) {
+                    1 => dense_cols_avx::<3, 1>(n, t, c, y),
+                    2 => dense_cols_avx::<3, 2>(n, t, c, y),
+                    3 => dense_cols_avx::<3, 3>(n, t, c, y),
+                    4 => dense_cols_avx::<3, 4>(n, t, c, y),
+                    _ => dense_cols_avx::<3, 5>(n, t, c, y),
+                }
+            }
+            return true;
+        }
+        let _ = (n, t, c, y);
+        false
+    }
+
+    /// `dense_tmul_add3` for n ≤ 4 Q: Σ_j x_t[j] A_t[j, :] over the rows of each A_t, each row's Q
+    /// chunks (the last one masked to its lanes below n) multiplied by the broadcast x_t[j] into Q
+    /// accumulators per matrix, summed and added to y once.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn dense_cols_avx<const T: usize, const Q: usize>(n: usize, t: [(&[f64], &[f64]); T], c: f64, y: &mut [f64]) {
+        use std::arch::x86_64::*;
+        assert!(n > 4 * (Q - 1) && n <= 4 * Q && t.iter().all(|(a, x)| a.len() >= n * n && x.len() >= n) && y.len() >= n);
+        let mask = lanes(n - 4 * (Q - 1));
+        // One set of accumulators per matrix: three independent chains instead of one three times as long.
+        let mut acc = [[_mm256_setzero_pd(); Q]; T];
+        for (acc, (a, x)) in acc.iter_mut().zip(t) {
+            // Rows before the last read their last chunk whole: the lanes past n hold the next row's
+            // first entries, which only reach y's lanes past n, never stored.
+            for (j, xj) in x[..n - 1].iter().enumerate() {
+                let xb = _mm256_set1_pd(*xj);
+                // SAFETY: row j < n − 1 and its Q chunks end at j n + 4Q ≤ (j + 1) n + 3 < n n.
+                let row = unsafe { a.as_ptr().add(j * n) };
+                for (q, acc) in acc.iter_mut().enumerate() {
+                    *acc = _mm256_fmadd_pd(unsafe { _mm256_loadu_pd(row.add(4 * q)) }, xb, *acc);
+                }
+            }
+            let xb = _mm256_set1_pd(x[n - 1]);
+            // SAFETY: the last row's chunks below 4 (Q − 1) < n, its last chunk masked to lanes below n.
+            let row = unsafe { a.as_ptr().add((n - 1) * n) };
+            for (q, acc) in acc.iter_mut().enumerate() {
+                let av = unsafe { if q + 1 < Q { _mm256_loadu_pd(row.add(4 * q)) } else { _mm256_maskload_pd(row.add(4 * q), mask) } };
+                *acc = _mm256_fmadd_pd(av, xb, *acc);
+            }
+        }
+        let cv = _mm256_set1_pd(c);
+        for q in 0..Q {
+            let mut sum = acc[0][q];
+            for acc in &acc[1..] {
+                sum = _mm256_add_pd(sum, acc[q]);
+            }
+            // SAFETY: entries 4q .. 4q + 4 of y below n, the last chunk masked.
+            unsafe {
+                let yp = y.as_mut_ptr().add(4 * q);
+                if q + 1 < Q {
+                    _mm256_storeu_pd(yp, _mm256_fmadd_pd(cv, sum, _mm256_loadu_pd(yp)));
+                } else {
+                    _mm256_maskstore_pd(yp, mask, _mm256_fmadd_pd(cv, sum, _mm256_maskload_pd(yp, mask)));
+                }
+            }
+        }
     }
 
     /// xᵀ A y for a full n × n row-major A (`dense_quads`); none without the features.
@@ -734,8 +844,8 @@ mod simd {
             }
         }
 
-        /// The dense kernels (products and xᵀ A y) against plain sums, for every n mod 4 and fewer than
-        /// four rows left.
+        /// The dense kernels (products, transposed products and xᵀ A y) against plain sums, for every
+        /// n mod 4 and fewer than four rows left.
         #[test]
         fn dense_kernel_agrees_with_plain_sums() {
             for n in [1, 2, 3, 4, 5, 6, 7, 13, 15, 16, 17, 18, 20, 33, 35] {
@@ -750,6 +860,17 @@ mod simd {
                     let want = 1.0 - 2.0 * (0..3).map(|k| (0..n).map(|j| vals[k][i * n + j] * xs[k][j]).sum::<f64>()).sum::<f64>();
                     assert!((y[i] - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, row {i}: {} vs {want}", y[i]);
                 }
+                // The transposed products, by the column kernel up to n = 20 and the plain loop past it;
+                // y past n untouched.
+                let mut y = vec![1.0; n + 3];
+                let mats: Vec<crate::profile::ProfileMatrix> =
+                    vals.iter().map(|v| crate::profile::ProfileMatrix { n, lo: vec![0; n], start: (0..=n).map(|i| i * n).collect(), val: v.clone() }).collect();
+                crate::profile::ProfileMatrix::mul_add3_transposed(-2.0, (&mats[0], &xs[0]), (&mats[1], &xs[1]), (&mats[2], &xs[2]), &mut y);
+                for i in 0..n {
+                    let want = 1.0 - 2.0 * (0..3).map(|k| (0..n).map(|j| vals[k][j * n + i] * xs[k][j]).sum::<f64>()).sum::<f64>();
+                    assert!((y[i] - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, transposed row {i}: {} vs {want}", y[i]);
+                }
+                assert!(y[n..].iter().all(|v| *v == 1.0), "n = {n}: wrote past n");
                 let q = dense_quad(n, &vals[1], &xs[0], &xs[2]).expect("the features, as above");
                 let qs = dense_quads::<3>(n, [&vals[0], &vals[1], &vals[2]], &xs[0], &xs[2]).expect("the features");
                 for (t, q) in [(1, q), (0, qs[0]), (1, qs[1]), (2, qs[2])] {

@@ -6,7 +6,10 @@ use faer::linalg::solvers::Solve;
 use flexblade::cms::{self, Interface, ModeSelection, ReductionSpec};
 use flexblade::scene::{Inputs, Reduction, RootJoint, Scene, SceneConfig};
 use flexblade::substructure::Substructure;
+use flexblade::assembly::BodyMatrices;
 use flexblade::beam::BladeTable;
+use flexblade::frame::Frame;
+use nalgebra::{Matrix3, Vector3};
 
 fn inner_fe() -> Substructure {
     // Substructure 1 of the paper blade with the pull of substructure 2 in its Kg.
@@ -251,5 +254,78 @@ fn reduced_moments_are_the_fe_moments_of_the_recovered_state() {
         close("q", mr.q.as_slice(), mf.q.as_slice());
         close("c", &mr.c, &mf.c);
         close("tors_yd and m_yd_yd", &[mr.tors_yd, mr.m_yd_yd], &[mf.tors_yd, mf.m_yd_yd]);
+    }
+}
+
+/// A reduced body's frame-dependent C and K, stored transposed and read by columns (`BodyMatrices`),
+/// against the FE body's, row by row: C and K entry by entry against Aᵀ C A and Aᵀ K A, and
+/// M ÿ + C ẏ + K y against Aᵀ (M A ÿ + C A ẏ + K A y), exact for a state in the span. The frame spins
+/// and accelerates about all three axes, so that every antisymmetric term (G, Ġ) counts.
+#[test]
+fn reduced_products_read_by_columns_are_the_projected_fe_products() {
+    let fe = inner_fe();
+    let frame = Frame { omega: Vector3::new(1.6, 0.05, -0.03), alpha: Vector3::new(0.2, -0.1, 0.05), ..Frame::at_rest(Vector3::zeros(), Matrix3::identity()) };
+    for (iface, modes) in [(Interface::FixedFixed, 3), (Interface::FixedFree, 9)] {
+        let b = cms::basis(&fe, &spec(iface, ModeSelection::Count(modes)), false).unwrap();
+        let a = b.a.clone();
+        let red = cms::reduce(&fe, b);
+        let (mut mr, mut mf) = (BodyMatrices::new(&red), BodyMatrices::new(&fe));
+        assert!(mr.reads_by_columns() && !mf.reads_by_columns(), "{iface:?}");
+        mr.form(&red, &frame, true);
+        mf.form(&fe, &frame, true);
+        let dense = |m: &BodyMatrices, n: usize, c: bool| {
+            let mut d = Mat::<f64>::zeros(n, n);
+            let mut put = |i: usize, j: usize, v: f64| d[(i, j)] = v;
+            if c { m.for_each_c(&mut put) } else { m.for_each_k(&mut put) }
+            d
+        };
+        for (what, c) in [("C", true), ("K", false)] {
+            let (got, want) = (dense(&mr, red.n, c), a.transpose() * dense(&mf, fe.n, c) * &a);
+            let scale = (0..red.n).flat_map(|i| (0..red.n).map(move |j| (i, j))).fold(0.0_f64, |m, (i, j)| m.max(want[(i, j)].abs()));
+            for i in 0..red.n {
+                for j in 0..red.n {
+                    assert!((got[(i, j)] - want[(i, j)]).abs() <= 1e-10 * scale, "{iface:?} {what}[{i}, {j}] = {} against {}", got[(i, j)], want[(i, j)]);
+                }
+            }
+        }
+        let w: [Vec<f64>; 3] = std::array::from_fn(|c| (0..red.n).map(|j| 0.02 * (((j * 7 + 3 * c) % 11) as f64 - 5.0)).collect());
+        let y: [Vec<f64>; 3] = std::array::from_fn(|c| red.to_fe(&w[c]));
+        let mut rr = vec![0.5; red.n];
+        mr.sub_products(&red, (&w[0], &w[1], &w[2]), &mut rr);
+        let mut rf = vec![0.0; fe.n];
+        mf.sub_products(&fe, (&y[0], &y[1], &y[2]), &mut rf);
+        let want: Vec<f64> = (0..red.n).map(|j| 0.5 + (0..fe.n).map(|i| a[(i, j)] * rf[i]).sum::<f64>()).collect();
+        let scale = want.iter().fold(0.0_f64, |m, v| m.max((v - 0.5).abs()));
+        for (j, (g, w)) in rr.iter().zip(&want).enumerate() {
+            assert!((g - w).abs() <= 1e-10 * scale, "{iface:?} row {j}: {g} against {w}");
+        }
+    }
+}
+
+/// The frame update's projection back from the nodes, w = P y (`NodalRoute::project`), against the
+/// full product with P, for both interfaces: the boundary coordinates that P holds at the joined
+/// nodes (all twelve of the fixed-fixed body, the six inboard ones of the fixed-free body) are read
+/// from the nodal values, the rest multiplied out.
+#[test]
+fn nodal_projection_reads_the_joined_boundary_coordinates() {
+    let fe = inner_fe();
+    let node_s3: Vec<f64> = (0..fe.mesh.nodes()).map(|j| fe.mesh.node_s3(j)).collect();
+    for (iface, modes, selected) in [(Interface::FixedFixed, 3, 12), (Interface::FixedFree, 9, 6)] {
+        let b = cms::basis(&fe, &spec(iface, ModeSelection::Count(modes)), false).unwrap();
+        let route = cms::nodal::NodalRoute::new(&b, &node_s3);
+        assert_eq!(route.selected(), selected, "{iface:?}");
+        let nf = fe.n;
+        let ld = route.a.ld();
+        let o: [Vec<f64>; 2] = std::array::from_fn(|c| (0..ld).map(|i| if i < nf { ((i * 7 + 5 * c) % 17) as f64 * 0.1 - 0.8 } else { 0.0 }).collect());
+        let (mut x0, mut x1) = (vec![f64::NAN; b.a.ncols()], vec![f64::NAN; b.a.ncols()]);
+        let mut work = vec![f64::NAN; route.work_len(2)];
+        route.project([&o[0], &o[1]], [&mut x0, &mut x1], &mut work);
+        for (c, x) in [&x0, &x1].into_iter().enumerate() {
+            let want: Vec<f64> = (0..b.a.ncols()).map(|r| (0..nf).map(|i| b.projector[(r, i)] * o[c][i]).sum()).collect();
+            let scale = want.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            for (r, (g, w)) in x.iter().zip(&want).enumerate() {
+                assert!((g - w).abs() <= 1e-11 * scale, "{iface:?} column {c}, w[{r}] = {g} against {w}");
+            }
+        }
     }
 }

@@ -630,8 +630,13 @@ pub fn interface_preserving_projector(a: &Mat<f64>, m: &Mat<f64>, joined: &Joine
     Ok(Mat::from_fn(nr, nf, |i, j| sol[(i, j)]))
 }
 
-fn project(x: &ProfileMatrix, a: &Mat<f64>) -> ProfileMatrix {
-    ProfileMatrix::from_dense(&(a.transpose() * x.to_dense() * a))
+/// Aᵀ X A for an X that is symmetric (sign = 1) or antisymmetric (sign = −1), made so bit for bit:
+/// entries (i, j) and (j, i) are both ½ (P_ij + sign P_ji) of the product P, which holds the symmetry
+/// only to round-off. The reduced body's products then read C and K by columns (`BodyMatrices`).
+fn project(x: &ProfileMatrix, a: &Mat<f64>, sign: f64) -> ProfileMatrix {
+    let p = a.transpose() * x.to_dense() * a;
+    let n = p.nrows();
+    ProfileMatrix::from_dense(&Mat::from_fn(n, n, |i, j| if i >= j { 0.5 * (p[(i, j)] + sign * p[(j, i)]) } else { sign * 0.5 * (p[(j, i)] + sign * p[(i, j)]) }))
 }
 
 fn project_vec(v: &[f64], a: &Mat<f64>) -> Vec<f64> {
@@ -662,13 +667,13 @@ pub fn reduce(fe: &Substructure, basis: Basis) -> Substructure {
         n: a.ncols(),
         length: fe.length,
         root_radius: fe.root_radius,
-        mass: project(&fe.mass, a),
-        ke: project(&fe.ke, a),
-        c0: project(&fe.c0, a),
-        kg_unit: project(&fe.kg_unit, a),
-        s_diag: std::array::from_fn(|p| project(&fe.s_diag[p], a)),
-        s_sym: std::array::from_fn(|p| project(&fe.s_sym[p], a)),
-        s_skew: std::array::from_fn(|p| project(&fe.s_skew[p], a)),
+        mass: project(&fe.mass, a, 1.0),
+        ke: project(&fe.ke, a, 1.0),
+        c0: project(&fe.c0, a, 1.0),
+        kg_unit: project(&fe.kg_unit, a, 1.0),
+        s_diag: std::array::from_fn(|p| project(&fe.s_diag[p], a, 1.0)),
+        s_sym: std::array::from_fn(|p| project(&fe.s_sym[p], a, 1.0)),
+        s_skew: std::array::from_fn(|p| project(&fe.s_skew[p], a, -1.0)),
         moment_rows: Substructure::stack_moment_rows(&m0, &sv, &tors),
         m0,
         sv,

@@ -11,7 +11,12 @@ use nalgebra::Vector3;
 #[derive(Debug, Clone)]
 pub struct NodalRoute {
     pub a: PaddedMat,
-    pub p: PaddedMat,
+    /// The FE DOF that P's leading rows select: a joined boundary coordinate is the nodal value
+    /// itself (w_b = y_b, `interface_preserving_projector`), so those rows of P are unit rows, to
+    /// 1e-12; read as such, they cost nothing (12 of the 15 rows of the paper's fixed-fixed body).
+    selected: Vec<usize>,
+    /// P's other rows.
+    p_rest: PaddedMat,
     /// P ρ for the six unit rigid shifts ρ (translation e_a; rotation Δθ = e_a about the frame
     /// origin, which moves node s3 e3 by e_a × s3 e3 and turns it by e_a), when P A = I to 1e-12.
     /// The displacements then come back as z' = P (A z − ρ) = z − P ρ without a product with P.
@@ -40,7 +45,38 @@ impl NodalRoute {
             };
             [p_t[0].clone(), p_t[1].clone(), p_t[2].clone(), rot(0), rot(1), rot(2)]
         });
-        NodalRoute { a: PaddedMat::from_faer(basis.a.as_ref()), p: PaddedMat::from_faer(basis.projector.as_ref()), rigid }
+        let p = &basis.projector;
+        let unit_row = |i: usize, d: usize| (0..p.ncols()).all(|j| (p[(i, j)] - if j == d { 1.0 } else { 0.0 }).abs() <= 1e-12);
+        let selected: Vec<usize> = basis.boundary.iter().enumerate().take_while(|&(i, &d)| unit_row(i, d)).map(|(_, &d)| d).collect();
+        let p_rest = PaddedMat::from_faer(p.subrows(selected.len(), n - selected.len()));
+        NodalRoute { a: PaddedMat::from_faer(basis.a.as_ref()), selected, p_rest, rigid }
+    }
+
+    /// How many of P's leading rows `project` reads as selections of nodal values.
+    pub fn selected(&self) -> usize {
+        self.selected.len()
+    }
+
+    /// Entries of the work storage `project` needs for C columns.
+    pub fn work_len(&self, columns: usize) -> usize {
+        columns * self.p_rest.ld()
+    }
+
+    /// out_c = P o_c for FE nodal columns o_c (`a.ld()` entries or more, the padding finite): the
+    /// selected coordinates read from o_c, the rest by the product with P's other rows into `work`.
+    ///
+    /// # Panics
+    /// If work holds fewer than `work_len(C)` entries or an out_c fewer than the reduced size.
+    pub fn project<const C: usize>(&self, o: [&[f64]; C], out: [&mut [f64]; C], work: &mut [f64]) {
+        let (sel, ld) = (self.selected.len(), self.p_rest.ld());
+        self.p_rest.mul_cols(o, &mut work[..C * ld]);
+        for (c, x) in out.into_iter().enumerate() {
+            for (xi, &d) in x[..sel].iter_mut().zip(&self.selected) {
+                *xi = o[c][d];
+            }
+            let rest = self.p_rest.rows();
+            x[sel..sel + rest].copy_from_slice(&work[c * ld..c * ld + rest]);
+        }
     }
 
     /// Whether `shift` holds: P A = I, so that P takes a rigid shift of the nodes back exactly.

@@ -353,8 +353,8 @@ impl Model {
 /// For a reduced body whose constant terms are exactly symmetric (M, C0, Ke, Kg, the S_pp and
 /// S_pq + S_qp) or antisymmetric (the S_pq − S_qp of G and Ġ), C and K are stored transposed, formed
 /// with the antisymmetric terms' signs turned, so that M ÿ + C ẏ + K y reads every stored row as a
-/// column (`ProfileMatrix::mul_add3_transposed`: 0.7 k instructions a residual at n = 15, 18
-/// against 2.1 k for the row kernel).
+/// column (`ProfileMatrix::mul_add3_transposed`: 0.68 k instructions a body at n = 15, 18 against
+/// 1.06 k for the row kernel; callgrind, Section 5).
 #[derive(Debug, Clone)]
 pub struct BodyMatrices {
     c: ProfileMatrix,

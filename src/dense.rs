@@ -1,8 +1,9 @@
 //! Products of a small dense matrix with two or three columns, y = A X, for the frame updates of
-//! reduced bodies through their FE nodes (A the basis, 66 × 15 on the paper's mesh, and its
-//! projector P, 15 × 66: the whole of P's padded column in registers, 1.4 k instructions a product
-//! with two columns against 1.9 k for four rows at a time of P stored by rows, which reduced each
-//! row's four lanes at the end; callgrind, Section 5).
+//! reduced bodies through their FE nodes (A the basis, 66 × 15 on the paper's mesh, and the rows of
+//! its projector P, at most 18 × 66, that are not selections, `cms::nodal`). A short matrix such as P
+//! is one register block, its whole padded column in registers: all of P (15 × 66) against two
+//! columns took 1.4 k instructions so, against 1.9 k for four rows at a time of P stored by rows,
+//! which reduced each row's four lanes at the end (callgrind, Section 5).
 //!
 //! faer's `matmul` spends about 3 k instructions on a 66 × 15 by 15 × 3 product: a third of that
 //! in dispatch and packing decisions made again at every call (callgrind, Section 5 scene). Here the
@@ -125,7 +126,7 @@ unsafe fn transpose_mul8_avx(val: &[f64], ld: usize, cols: usize, c: &[f64; 8], 
 /// `mul_cols_imp` in AVX2 + FMA intrinsics, the same order of operations: blocks of as many rows as
 /// twelve accumulators hold (48 rows for one column of X, 24 for two; 12 for three), the rest in one
 /// block. A block reads each entry of A once, as an operand of its FMAs, and broadcasts each x_j
-/// once: the projector P (16 or 20 padded rows) against two columns is one block.
+/// once: a matrix of up to 24 padded rows against two columns (P's rows) is one block.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn mul_cols_avx<const C: usize>(val: &[f64], ld: usize, x: [&[f64]; C], out: &mut [f64]) {

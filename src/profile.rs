@@ -252,8 +252,9 @@ impl ProfileMatrix {
     }
 
     /// y += c · (Aᵀ x + Bᵀ u + Cᵀ v) for full A, B, C: each stored row read as a column,
-    /// Σ_j x_j A[j, :]; for n ≤ 20 with the whole of y in registers (no horizontal sums, which the row
-    /// kernel of `mul_add3` spends a third of its instructions on).
+    /// Σ_j x_j A[j, :]; for n ≤ 20 with the whole of y in registers, no horizontal sums (0.68 k
+    /// instructions a call at n = 15, 18 against 1.06 k for `mul_add3`'s row kernel, which sums
+    /// every row's lanes; callgrind, Section 5).
     pub fn mul_add3_transposed(c: f64, a: (&ProfileMatrix, &[f64]), b: (&ProfileMatrix, &[f64]), d: (&ProfileMatrix, &[f64]), y: &mut [f64]) {
         let n = a.0.n;
         assert!([a.0, b.0, d.0].iter().all(|m| m.is_full() && m.n == n));
@@ -441,8 +442,8 @@ mod simd {
     }
 
     /// `dense_tmul_add3` for n ≤ 4 Q: Σ_j x_t[j] A_t[j, :] over the rows of each A_t, each row's Q
-    /// chunks (the last one masked to its lanes below n) multiplied by the broadcast x_t[j] into Q
-    /// accumulators per matrix, summed and added to y once.
+    /// chunks multiplied by the broadcast x_t[j] into Q accumulators per matrix, summed and added to
+    /// y once (only the last row's last chunk is a masked load, and y's last chunk is masked).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn dense_cols_avx<const T: usize, const Q: usize>(n: usize, t: [(&[f64], &[f64]); T], c: f64, y: &mut [f64]) {
@@ -456,7 +457,8 @@ mod simd {
             // first entries, which only reach y's lanes past n, never stored.
             for (j, xj) in x[..n - 1].iter().enumerate() {
                 let xb = _mm256_set1_pd(*xj);
-                // SAFETY: row j < n − 1 and its Q chunks end at j n + 4Q ≤ (j + 1) n + 3 < n n.
+                // SAFETY: row j ≤ n − 2; its last read, j n + 4Q − 1 ≤ (n − 2) n + n + 2 (4Q ≤ n + 3), lies
+                // below n n for n ≥ 3, and is entry 3 of 4 for n = 2.
                 let row = unsafe { a.as_ptr().add(j * n) };
                 for (q, acc) in acc.iter_mut().enumerate() {
                     *acc = _mm256_fmadd_pd(unsafe { _mm256_loadu_pd(row.add(4 * q)) }, xb, *acc);

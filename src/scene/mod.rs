@@ -545,7 +545,7 @@ impl Scene {
     /// The outputs without the mass integrals of `diagnostics` (kinetic_energy, strain_energy,
     /// angular_momentum and inertia_x1 are NaN, not computed): the loads, the motion and the
     /// solver's counts, at about a third of the cost of `outputs` (callgrind, Section 5, 33-DOF
-    /// model: 3.5 k instructions against 11 k), for a caller that reads no energies.
+    /// model: 3.9 k instructions against 12 k), for a caller that reads no energies.
     pub fn loads_and_motion(&self) -> Outputs {
         let s = &self.state;
         let m = &self.sys.model;

@@ -88,7 +88,14 @@ def run_case(fmu_sha256, fmu_bytes, case, params, stop_time, output_interval, ou
     from fmpy import simulate_fmu
     from fmpy.fmi2 import FMU2Slave
 
+    # The CPU-time window lies inside the wall-time window (started after it, stopped before it), so
+    # that one thread's CPU time never exceeds the wall time even for a case of a few milliseconds.
     t0, c0 = time.perf_counter(), time.thread_time()
+
+    def times():
+        cpu = time.thread_time() - c0
+        return {"cpu_time": cpu, "wall_time": time.perf_counter() - t0}
+
     log = []
     name = f"{case}#{os.getpid()}.{next(_NAMES)}"
     fmu = None
@@ -103,11 +110,9 @@ def run_case(fmu_sha256, fmu_bytes, case, params, stop_time, output_interval, ou
         result = simulate_fmu(unzipdir, model_description=md, fmu_instance=fmu, start_values=dict(params),
                               stop_time=stop_time, output_interval=output_interval, output=list(outputs))
         warnings = [m for s, c, m in log if s == 1]
-        return {"status": "ok", "result": result, "wall_time": time.perf_counter() - t0,
-                "cpu_time": time.thread_time() - c0, "message": " | ".join(warnings)[:2000]}
+        return {"status": "ok", "result": result, **times(), "message": " | ".join(warnings)[:2000]}
     except Exception as exc:  # the batch goes on: the case is recorded as failed
-        return {"status": "failed", "message": _message(log, exc)[:2000], "wall_time": time.perf_counter() - t0,
-                "cpu_time": time.thread_time() - c0}
+        return {"status": "failed", "message": _message(log, exc)[:2000], **times()}
     finally:
         if fmu is not None:
             try:

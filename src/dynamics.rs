@@ -70,6 +70,8 @@ pub struct StepInputs {
 pub struct State {
     pub t: f64,
     pub frames: Vec<Frame>,
+    /// When each frame was last updated, s (its rates are then corrected for the time since).
+    pub frame_times: Vec<f64>,
     pub z: Vec<f64>,
     pub zd: Vec<f64>,
     pub zdd: Vec<f64>,
@@ -146,8 +148,10 @@ impl State {
     /// Makes this state a copy of `o`, reusing this one's vectors (no allocation once they have the size).
     pub fn assign_from(&mut self, o: &State) {
         let (mut frames, mut z, mut zd, mut zdd, mut acc, mut lam) = (std::mem::take(&mut self.frames), std::mem::take(&mut self.z), std::mem::take(&mut self.zd), std::mem::take(&mut self.zdd), std::mem::take(&mut self.acc), std::mem::take(&mut self.lam));
+        let mut frame_times = std::mem::take(&mut self.frame_times);
         let mut k_source = self.k_source.take();
         frames.clone_from(&o.frames);
+        frame_times.clone_from(&o.frame_times);
         z.clone_from(&o.z);
         zd.clone_from(&o.zd);
         zdd.clone_from(&o.zdd);
@@ -158,7 +162,7 @@ impl State {
             (_, theirs) => k_source = theirs.clone(),
         }
         // Every other field is Copy (the compiler checks that here).
-        *self = State { frames, z, zd, zdd, acc, lam, k_source, ..*o };
+        *self = State { frames, frame_times, z, zd, zdd, acc, lam, k_source, ..*o };
     }
 
     /// Records this iterate as the source of K̂ for steps of length dt (no allocation once recorded).
@@ -192,6 +196,7 @@ impl State {
         }
         v.push(self.acc.len() as f64);
         v.extend_from_slice(&self.acc);
+        v.extend_from_slice(&self.frame_times);
         v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
         v.extend(self.hub_x.iter().chain(self.hub_theta.iter()));
         match &self.k_source {
@@ -212,7 +217,7 @@ impl State {
             Some(x) if x == 0.0 || x == n as f64 => x as usize,
             other => return Err(format!("state holds a pseudo-acceleration of length {other:?}; this model needs 0 or {n}")),
         };
-        let base = at_acc + 1 + na + 22;
+        let base = at_acc + 1 + na + frames + 22;
         let flag = v.get(base).copied();
         let want = base + if flag == Some(1.0) { 2 + base + 1 } else { 1 };
         if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 || !matches!(flag, Some(0.0) | Some(1.0)) {
@@ -242,10 +247,12 @@ impl State {
         let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
         let _ = take(1);
         let acc = take(na);
+        let frame_times = take(frames);
         let s = take(22);
         Ok(State {
             t: v[0],
             frames: fr,
+            frame_times,
             z,
             zd,
             zdd,
@@ -1170,8 +1177,15 @@ impl System {
                     gap > self.settings.frame_update_tol
                 };
                 if need {
-                    let rates = if self.settings.paper_frame_rates { FrameRates::NodeAccelerations } else { FrameRates::StepDifferences { dt } };
+                    // The rates' correction is spread over the time since the frame's last update
+                    // (one step when frames are updated every step): divided by one Δt after many
+                    // steps of prediction, with `frame_update_tol` > 0, it set α to the whole
+                    // accumulated velocity error per step (the free vibration gained 190 % energy
+                    // in 2 s at Δt = 2.5e-4 s with 1 mm).
+                    let since = t_end - s0.frame_times[k];
+                    let rates = if self.settings.paper_frame_rates { FrameRates::NodeAccelerations } else { FrameRates::StepDifferences { dt: since } };
                     self.update_frame(k, &mut s, rates, &spin);
+                    s.frame_times[k] = t_end;
                     any = true;
                     updates += 1;
                 }

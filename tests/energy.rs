@@ -3,7 +3,7 @@
 //! amplification matrix predicts, and the order of convergence in Δt.
 
 use flexblade::newmark::Newmark;
-use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig};
+use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig, LAZY_REDUCED_MIN_DT};
 
 fn config(alpha: f64, dt: f64) -> SceneConfig {
     SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..SceneConfig::full_fe() }
@@ -108,4 +108,48 @@ fn first_order_with_numerical_damping() {
     // γ = ½ + α ≠ ½ makes Newmark first-order accurate.
     let p = observed_order(0.08);
     assert!((0.8..=1.2).contains(&p), "observed order {p} for α = 0.08");
+}
+
+/// Largest relative energy change over `t_end` of the first-mode free vibration at α = 0 with frames
+/// updated only when their gap exceeds `tol`, for the full FE model or the default reduced one.
+fn lazy_energy(reduced: bool, tol: f64, dt: f64, t_end: f64) -> f64 {
+    let base = if reduced { SceneConfig::default() } else { SceneConfig::full_fe() };
+    let cfg = SceneConfig { frame_update_tol: tol, ..config_from(base, 0.0, dt) };
+    let mut s = Scene::new(&cfg).unwrap();
+    s.start_in_fixed_base_mode(0, 0.1).unwrap();
+    let e0 = energy(&s);
+    let mut worst: f64 = 0.0;
+    for _ in 0..(t_end / dt).round() as usize {
+        s.advance(dt, &Inputs::default()).unwrap();
+        worst = worst.max((energy(&s) / e0 - 1.0).abs());
+    }
+    worst
+}
+
+fn config_from(base: SceneConfig, alpha: f64, dt: f64) -> SceneConfig {
+    SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..base }
+}
+
+#[test]
+fn lazy_frame_updates_keep_the_energy_at_small_steps() {
+    // Frames updated only past a 1 mm gap: their rates' correction was divided by one Δt however many
+    // steps the frame had been predicted, which gained 190 % of the energy in 2 s at Δt = 2.5e-4 s.
+    // Spread over the time since the last update, the full FE model keeps it within 2e-5 at every Δt
+    // (measured 1.5e-6 to 3.7e-6; 7.5e-7 with updates every step).
+    for dt in [5e-3, 1e-3, 2.5e-4] {
+        let worst = lazy_energy(false, 1e-3, dt, 2.0);
+        assert!(worst < 2e-5, "full FE model, dt {dt:e}: largest relative energy change {worst:e}");
+    }
+    // The reduced model drifts more as Δt shrinks (1.2e-4 at 1e-3 s, 1.5e-3 at 2.5e-4 s, against 7.6e-7
+    // with updates every step): from `LAZY_REDUCED_MIN_DT` = 2e-3 s it keeps 1e-4 (measured 2.4e-6 to
+    // 4.0e-5 with 1e-5 to 1 mm), below it the settings are refused with the reason.
+    for dt in [0.02, 5e-3, LAZY_REDUCED_MIN_DT] {
+        for tol in [1e-5, 1e-3] {
+            let worst = lazy_energy(true, tol, dt, 2.0);
+            assert!(worst < 1e-4, "reduced model, dt {dt:e}, frame_update_tol {tol:e}: largest relative energy change {worst:e}");
+        }
+    }
+    let refused = Scene::new(&SceneConfig { frame_update_tol: 1e-3, ..config_from(SceneConfig::default(), 0.0, 1e-3) });
+    let msg = refused.err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(msg.contains("frame_update_tol") && msg.contains("frame_update_tol = 0") && msg.contains("dt >="), "reduced model with lazy updates at dt 1e-3: {msg:?}");
 }

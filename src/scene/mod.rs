@@ -4,7 +4,7 @@ pub mod config;
 pub mod outputs;
 mod speed_range;
 
-pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad};
+pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad, LAZY_REDUCED_MIN_DT};
 pub use outputs::{Diagnostics, FrameOutput, Outputs};
 
 use crate::assembly::{End, Model, Partner, Row};
@@ -246,6 +246,7 @@ impl Scene {
         let (n, nc) = (model.n_dof(), model.n_constraints());
         let mut state = State {
             t: 0.0,
+            frame_times: vec![0.0; frames.len()],
             frames,
             z: vec![0.0; n],
             zd: vec![0.0; n],

@@ -181,11 +181,14 @@ def test_committed_model_description_is_the_packaged_one(fmu_path):
     assert packaged == committed
 
 
-def test_readme_documents_every_variable(md):
-    readme = (ROOT / "README.md").read_text()
-    rows = re.findall(r"^\| `([^`]+)` \| (\w+) \|", readme, flags=re.M)
+def test_docs_document_every_variable(md):
+    """docs/variables.md (the table fmu-build generates) lists every variable of the packaged FMU with its
+    causality; the README, which links it, names the two commands and the FMU's path."""
+    doc = (ROOT / "docs" / "variables.md").read_text()
+    rows = re.findall(r"^\| `([^`]+)` \| (\w+) \|", doc, flags=re.M)
     documented = {name: causality for name, causality in rows}
     for v in md.modelVariables:
-        assert documented.get(v.name) == v.causality, f"{v.name} is not documented in the README table"
+        assert documented.get(v.name) == v.causality, f"{v.name} is not documented in docs/variables.md"
+    readme = (ROOT / "README.md").read_text()
     assert "bash examples/section5.sh" in readme and "bash tests/run_all.sh" in readme
-    assert "target/fmu/flexblade.fmu" in readme
+    assert "target/fmu/flexblade.fmu" in readme and "docs/variables.md" in readme

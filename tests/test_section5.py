@@ -10,9 +10,9 @@ from conftest import ROOT, at
 
 
 def documented_default_n_dof():
-    """The n_dof of the default scene as the README's variable table states it."""
-    readme = (ROOT / "README.md").read_text()
-    row = next(line for line in readme.splitlines() if line.startswith("| `n_dof` |"))
+    """The n_dof of the default scene as the variable table (docs/variables.md) states it."""
+    doc = (ROOT / "docs" / "variables.md").read_text()
+    row = next(line for line in doc.splitlines() if line.startswith("| `n_dof` |"))
     return int(re.search(r"\((\d+) for the default fixed-fixed model", row).group(1))
 
 

@@ -2,8 +2,8 @@
 //!
 //! ```text
 //! cargo run --release -p fmu-build              # build the .so, write target/fmu/flexblade.fmu
-//! cargo run --release -p fmu-build -- --check   # fail if modelDescription/ or the README table is stale
-//! cargo run --release -p fmu-build -- --update  # rewrite modelDescription/modelDescription.xml and the README table
+//! cargo run --release -p fmu-build -- --check   # fail if modelDescription/ or docs/variables.md is stale
+//! cargo run --release -p fmu-build -- --update  # rewrite modelDescription/modelDescription.xml and the table in docs/variables.md
 //! ```
 //! `--skip-cargo` packages the existing `target/release/libflexblade.so` without running cargo.
 
@@ -16,21 +16,33 @@ fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
 }
 
-/// What is stale: the committed model description and the README table against the table.
+/// What is stale: the committed model description and the table of docs/variables.md against the
+/// variable table, and the changelog's newest version against the crate's.
 fn stale() -> Vec<String> {
     let mut out = Vec::new();
     let md = committed_model_description();
     if std::fs::read_to_string(&md).ok().as_deref() != Some(model_description_xml().as_str()) {
         out.push(format!("{} differs from the generated model description", md.display()));
     }
-    let readme = workspace_root().join("README.md");
-    match std::fs::read_to_string(&readme) {
-        Ok(text) => match readme_with_table(&text) {
+    let doc = variables_doc();
+    match std::fs::read_to_string(&doc) {
+        Ok(text) => match with_variables_table(&text) {
             Some(t) if t == text => {}
-            Some(_) => out.push(format!("{}: the variable table differs from the generated one", readme.display())),
-            None => out.push(format!("{}: no variable table markers ({README_BEGIN} ... {README_END})", readme.display())),
+            Some(_) => out.push(format!("{}: the variable table differs from the generated one", doc.display())),
+            None => out.push(format!("{}: no variable table markers ({VARIABLES_BEGIN} ... {VARIABLES_END})", doc.display())),
         },
-        Err(e) => out.push(format!("{}: {e}", readme.display())),
+        Err(e) => out.push(format!("{}: {e}", doc.display())),
+    }
+    let log = changelog();
+    match std::fs::read_to_string(&log).map(|t| changelog_version(&t)) {
+        Ok(Some(v)) if v == flexblade::fmi2::VERSION => {}
+        Ok(v) => out.push(format!(
+            "{}: newest version {} but the FMU's is {} (the `version` in Cargo.toml)",
+            log.display(),
+            v.as_deref().unwrap_or("(none)"),
+            flexblade::fmi2::VERSION
+        )),
+        Err(e) => out.push(format!("{}: {e}", log.display())),
     }
     out
 }
@@ -40,11 +52,12 @@ fn update() -> Result<(), String> {
     std::fs::create_dir_all(md.parent().expect("has a parent")).map_err(|e| e.to_string())?;
     std::fs::write(&md, model_description_xml()).map_err(|e| format!("{}: {e}", md.display()))?;
     println!("wrote {}", md.display());
-    let readme = workspace_root().join("README.md");
-    let text = std::fs::read_to_string(&readme).map_err(|e| format!("{}: {e}", readme.display()))?;
-    let new = readme_with_table(&text).ok_or_else(|| format!("{}: no variable table markers", readme.display()))?;
-    std::fs::write(&readme, new).map_err(|e| format!("{}: {e}", readme.display()))?;
-    println!("updated the variable table in {}", readme.display());
+    let doc = variables_doc();
+    let text = std::fs::read_to_string(&doc).map_err(|e| format!("{}: {e}", doc.display()))?;
+    let new = with_variables_table(&text)
+        .ok_or_else(|| format!("{}: no variable table markers ({VARIABLES_BEGIN} ... {VARIABLES_END})", doc.display()))?;
+    std::fs::write(&doc, new).map_err(|e| format!("{}: {e}", doc.display()))?;
+    println!("updated the variable table in {}", doc.display());
     Ok(())
 }
 

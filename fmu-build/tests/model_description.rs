@@ -1,5 +1,6 @@
-//! The committed model description and README table must equal what the variable table generates, and
-//! the generated XML must say what the table says (read back with quick-xml, independently of the writer).
+//! The committed model description and the table in docs/variables.md must equal what the variable table
+//! generates, the generated XML must say what the table says (read back with quick-xml, independently of
+//! the writer), and its `version` must be the changelog's newest.
 
 use fmu_build::*;
 use flexblade::fmi2::variables::{Causality, VARIABLES};
@@ -16,10 +17,33 @@ fn committed_model_description_is_up_to_date() {
 }
 
 #[test]
-fn readme_variable_table_is_up_to_date() {
+fn variables_doc_table_is_up_to_date() {
+    let doc = std::fs::read_to_string(variables_doc()).expect("docs/variables.md exists");
+    let regenerated = with_variables_table(&doc).expect("docs/variables.md has the variable-table markers");
+    assert!(regenerated == doc, "docs/variables.md's variable table is stale: run `cargo run --release -p fmu-build -- --update`");
+}
+
+#[test]
+fn readme_holds_no_variable_table() {
+    // The table moved to docs/variables.md (issue 21); a second copy in the README would drift.
     let readme = std::fs::read_to_string(workspace_root().join("README.md")).expect("README.md exists");
-    let regenerated = readme_with_table(&readme).expect("README has the variable-table markers");
-    assert!(regenerated == readme, "README variable table is stale: run `cargo run --release -p fmu-build -- --update`");
+    assert!(!readme.contains(VARIABLES_BEGIN), "README.md still holds a generated variable table");
+}
+
+#[test]
+fn model_description_version_is_the_changelogs_newest() {
+    let log = std::fs::read_to_string(changelog()).expect("CHANGELOG.md exists");
+    let newest = changelog_version(&log).expect("CHANGELOG.md names a version in its first `## ` heading");
+    assert_eq!(newest, flexblade::fmi2::VERSION, "CHANGELOG.md's newest version against Cargo.toml's `version`");
+    assert!(model_description_xml().contains(&format!(" version=\"{newest}\" ")), "the model description's version");
+}
+
+#[test]
+fn changelog_version_reads_the_first_heading() {
+    assert_eq!(changelog_version("# Changelog\n\n## [0.2.0] - Unreleased\n\n## [0.1.0] - 2026-12-20\n").as_deref(), Some("0.2.0"));
+    assert_eq!(changelog_version("## [1.10.3] - 2027-01-02\n").as_deref(), Some("1.10.3"));
+    assert_eq!(changelog_version("## [Unreleased]\n## [0.1.0]\n"), None);
+    assert_eq!(changelog_version("no heading"), None);
 }
 
 /// (name, valueReference, causality, start, unit) of every ScalarVariable, in order.

@@ -2,7 +2,7 @@
 
     PYTHONPATH=python .venv/bin/python -m flexblade_batch cases.csv --out DIR
 
-See README.md ("Batch runs") and `python -m flexblade_batch --help`.
+See docs/system.md ("Batch runs") and `python -m flexblade_batch --help`.
 """
 
 from .batch import (DEFAULT_OUTPUT_INTERVAL, DEFAULT_OUTPUTS, BatchError, read_meta, read_result, run_batch,

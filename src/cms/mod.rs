@@ -212,7 +212,7 @@ pub fn interior_modes(fe: &Substructure, spec: &ReductionSpec, outermost: bool) 
 /// their static correction would need edgewise and axial fixed-interface modes (the first axial one is
 /// at about 400 rad/s on the outer and 1300 rad/s on the inner substructure of the paper blade) at every
 /// tolerance; and every mode kept makes the dense reduced step dearer (README, "The reduced models").
-/// That the flapwise patterns suffice is checked on the Section 5 scene (tests/cms_auto.rs).
+/// That the flapwise patterns suffice is checked on the Section 5 scene (tests/solver/cms_auto.rs).
 pub fn load_patterns(fe: &Substructure, load_s3: Option<f64>) -> Vec<(&'static str, Vec<f64>)> {
     let n = fe.n;
     let nodes = n / 6;

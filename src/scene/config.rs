@@ -26,7 +26,7 @@ impl RootJoint {
 }
 
 /// The smallest Δt at which a reduced model takes lazy frame updates (`frame_update_tol` > 0): below
-/// it the free vibration's energy drifts by more than 1e-4 in 2 s (`tests/energy.rs`).
+/// it the free vibration's energy drifts by more than 1e-4 in 2 s (`tests/solver/energy.rs`).
 pub const LAZY_REDUCED_MIN_DT: f64 = 2e-3;
 
 /// The model of each substructure (Section 3).

@@ -68,7 +68,7 @@ fn speed_up_turns_blade_and_hub_as_one_rigid_rotor() {
 fn free_spin_with_a_hub_keeps_the_angular_momentum() {
     // 1.6 rad/s, no scene load, gravity along x̄1 (no moment about x̄1): the blade sags flapwise and
     // vibrates, its inertia about x̄1 changes and it trades angular momentum with the hub. The tolerance
-    // is that of tests/spin.rs (1e-4); the speed must change by much more than that for the test to
+    // is that of tests/solver/spin.rs (1e-4); the speed must change by much more than that for the test to
     // see the hub's share.
     for (name, base) in [("fixed-fixed 3+12", SceneConfig::default()), ("full FE", SceneConfig::full_fe())] {
         let ib = blade_inertia(&base);

@@ -14,7 +14,7 @@ use flexblade::substructure::Substructure;
 use nalgebra::{DMatrix, DVector};
 
 fn inner_fe() -> Substructure {
-    // Substructure 1 of the paper blade with the pull of substructure 2 in its Kg (as tests/cms.rs).
+    // Substructure 1 of the paper blade with the pull of substructure 2 in its Kg (as tests/solver/cms.rs).
     let t = BladeTable::paper();
     let q = Substructure::q3_at_root(&t, 22.4, 10, 2.24, 0.0, 0.0);
     Substructure::fe(&t, 0.0, 10, 2.24, q, 0.0, 0.0)
@@ -78,7 +78,7 @@ fn explicit_fit(b: &cms::Basis, m: &DMatrix<f64>, y: &DVector<f64>, g: &DMatrix<
 
 #[test]
 fn projection_outside_the_span_is_the_explicit_constrained_fit() {
-    // A smooth, non-polynomial field (as tests/cms.rs), not in span(A).
+    // A smooth, non-polynomial field (as tests/solver/cms.rs), not in span(A).
     let fe = inner_fe();
     let m = dense(&fe.mass.to_dense());
     let nf = fe.n;

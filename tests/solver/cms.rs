@@ -114,7 +114,7 @@ fn complete_basis_reproduces_the_full_model() {
     // with the full FE model to the Newton tolerance (checked to 1e-6 of the signal's maximum). Both
     // refactorize K̂ at every step, so that the solver takes the same path in both coordinates: the
     // reuse policy refactorizes when an increment's norm contracts slowly, and norms are not invariant
-    // under the change of coordinates; what reuse changes is bounded in tests/factor_reuse.rs.
+    // under the change of coordinates; what reuse changes is bounded in tests/solver/factor_reuse.rs.
     for red in [Reduction::FixedFixed, Reduction::FixedFree] {
         let base = SceneConfig { newton_tol: 1e-12, reuse_factorization: false, ..SceneConfig::full_fe() };
         let mut a = Scene::new(&base).unwrap();

@@ -247,7 +247,7 @@ fn spinning_blade_rings_at_its_modal_frequency() {
 /// within 1 % at Ω = 0, 4, 8 and 12 rad/s (measured within 1e-3; at 12 rad/s 13.1709 against 13.1607).
 /// (The 5.8 % at 12 rad/s with modes built at 1.6 rad/s is gone with the frame-update fixes:
 /// the modes' speed moves this blade's reduced fixed-base frequencies by less than 1e-3 up to
-/// 12 rad/s, tests/modes_speed.rs.)
+/// 12 rad/s, tests/solver/modes_speed.rs.)
 #[test]
 fn reduced_model_rings_with_the_full_one() {
     for omega in [0.0, 4.0, 8.0, 12.0] {

@@ -42,7 +42,7 @@ fn bodies(substructures: usize, elements: usize) -> Vec<Substructure> {
     out
 }
 
-/// D(ω) = Σ_pq (ω̃ω̃)_pq S_pq from the invariants (Eq. 10), as in tests/reference.rs.
+/// D(ω) = Σ_pq (ω̃ω̃)_pq S_pq from the invariants (Eq. 10), as in tests/solver/reference.rs.
 fn softening(b: &Substructure, w: Vector3<f64>) -> ProfileMatrix {
     let (d, s) = Substructure::centrifugal_softening_terms(&w);
     let mut out = b.mass.clone();

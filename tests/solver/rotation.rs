@@ -25,7 +25,7 @@ fn blade() -> UniformBlade {
     UniformBlade { length: 10.0, area: 0.05, i1: 1.6e-3, i2: 4e-4, k: 1e-3, twist: 0.0, e: 3e10, g: 3e10 / 2.6, rho: 2000.0 }
 }
 
-/// D(ω) = Σ_pq (ω̃ω̃)_pq S_pq from the invariants (Eq. 10), as in tests/reference.rs.
+/// D(ω) = Σ_pq (ω̃ω̃)_pq S_pq from the invariants (Eq. 10), as in tests/solver/reference.rs.
 fn softening(b: &Substructure, w: Vector3<f64>) -> ProfileMatrix {
     let (d, s) = Substructure::centrifugal_softening_terms(&w);
     let mut out = b.mass.clone();

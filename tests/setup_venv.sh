@@ -15,5 +15,5 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r "$req"
     echo "$want" > "$stamp"
 fi
-"$venv/bin/python" -c "import fmpy, numpy, matplotlib, pytest, dask.distributed, tqdm" 
+"$venv/bin/python" -c "import fmpy, numpy, matplotlib, pytest, dask.distributed, tqdm, fmu_manipulation_toolbox" 
 echo "python environment ready: $venv"

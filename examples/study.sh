@@ -6,7 +6,9 @@
 # fig7_frames_*.png/csv, fig8_tip_models.png, fig9_root_models.png, models.csv, section5.csv).
 # Arguments go to the study example, e.g. `frame_update_tol=1e-3`, `sections=pareto,scaling`,
 # `repeats=5`, `out=out/study-1mm` (see the header of examples/study.rs).
-# Takes about 4-5 minutes on 2 cores (the timed sections run on one thread, the stability map on two).
+# Last, the whole robustness matrix (issue 18; tests/solver/robustness.rs: 5 scenes x 4 models x 3
+# integrators, the fast rotation to 40 s), its cells in $out/robustness.txt; it fails the study if a cell fails.
+# Takes about 6-7 minutes on 2 cores (the timed sections run on one thread, the stability map on two).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -25,3 +27,4 @@ bash tests/setup_venv.sh
 "$root/.venv/bin/python" examples/study.py --dir "$out"
 cargo run --release -p fmu-build
 "$root/.venv/bin/python" examples/section5.py --out "$out"
+cargo test --profile fasttest --test solver whole_matrix -- --ignored --nocapture --test-threads 1 | tee "$out/robustness.txt"

@@ -404,11 +404,12 @@ impl SceneConfig {
     }
 
     /// The load band ω_L of `modes = "auto"`, rad/s: the highest of the rotor speeds (Ω_n, the
-    /// initial speed) and, with the scene load on, its frequencies (Ω_n of the harmonic part, 2π / t1
-    /// of the speed-up pulse).
+    /// initial speed, a `modes_omega` the user set: the speed the scene is said to run at, e.g. one
+    /// brought in through `rotor_speed_in`) and, with the scene load on, its frequencies (Ω_n of the
+    /// harmonic part, 2π / t1 of the speed-up pulse).
     pub fn load_band(&self) -> f64 {
         let l = &self.load;
-        let mut w = l.omega_n.abs().max(self.rotor_speed0.abs());
+        let mut w = l.omega_n.abs().max(self.rotor_speed0.abs()).max(self.modes_omega.map_or(0.0, f64::abs));
         if self.scene_load {
             w = w.max(2.0 * std::f64::consts::PI / l.t1);
         }

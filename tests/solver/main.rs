@@ -21,6 +21,7 @@ mod openfast;
 mod paper_blade;
 mod pitch;
 mod reference;
+mod robustness;
 mod rotating_frequencies;
 mod rotation;
 mod rotor;

@@ -31,6 +31,10 @@ struct Body {
     interior: Vec<usize>,
     /// The kept fixed-interface modes on those DOF (columns).
     kept: Mat<f64>,
+    /// The mass's interior rows (all columns), its interior block and M_II Φ: constant, so formed once.
+    m_rows: Mat<f64>,
+    m_ii: Mat<f64>,
+    m_phi: Mat<f64>,
 }
 
 /// The estimator of a model's reduced substructures.
@@ -57,7 +61,11 @@ impl SpeedCheck {
                 let interior: Vec<usize> = (0..fe[k].n).filter(|i| !joined.contains(i)).collect();
                 let nb = basis.boundary.len();
                 let kept = Mat::from_fn(interior.len(), basis.a.ncols() - nb, |i, j| basis.a[(interior[i], nb + j)]);
-                Some(Body { k, fe: fe[k].clone(), a: basis.a.clone(), interior, kept })
+                let m = fe[k].mass.to_dense();
+                let m_rows = Mat::from_fn(interior.len(), fe[k].n, |i, j| m[(interior[i], j)]);
+                let m_ii = Mat::from_fn(interior.len(), interior.len(), |i, j| m_rows[(i, interior[j])]);
+                let m_phi = &m_ii * &kept;
+                Some(Body { k, fe: fe[k].clone(), a: basis.a.clone(), interior, kept, m_rows, m_ii, m_phi })
             })
             .collect();
         (!bodies.is_empty()).then_some(SpeedCheck { bodies, modes })
@@ -70,28 +78,35 @@ impl SpeedCheck {
         // Skip rigid-body modes (a hinge's rotation): below 1e-6 of the highest frequency kept.
         let top = freqs.iter().copied().fold(0.0, f64::max);
         let flexible: Vec<usize> = (0..freqs.len()).filter(|&j| freqs[j] > 1e-6 * top).take(self.modes).collect();
-        let stiff: Vec<(Mat<f64>, Mat<f64>)> = self.bodies.iter().map(|b| (super::mode_stiffness(&b.fe, omega, geometric_stiffness), b.fe.mass.to_dense())).collect();
+        // The stiffness's interior rows at this speed, once per body for all the modes judged.
+        let k_rows: Vec<Mat<f64>> = self
+            .bodies
+            .iter()
+            .map(|b| {
+                let k = super::mode_stiffness(&b.fe, omega, geometric_stiffness);
+                Mat::from_fn(b.interior.len(), b.fe.n, |i, j| k[(b.interior[i], j)])
+            })
+            .collect();
         let mut worst: f64 = 0.0;
         for &j in &flexible {
             let lambda = freqs[j] * freqs[j];
             let mut drop = 0.0;
-            for (b, (k, m)) in self.bodies.iter().zip(&stiff) {
+            for (b, k_rows) in self.bodies.iter().zip(&k_rows) {
                 let off = model.offsets[b.k];
                 let w = Mat::from_fn(b.a.ncols(), 1, |i, _| shapes[(off + i, j)]);
                 let y = &b.a * &w;
-                let r_full = k * &y - m * &y * faer::Scale(lambda);
+                // The interior residual r = [(K − λ M) y]_I.
+                let r_i = k_rows * &y - &b.m_rows * &y * faer::Scale(lambda);
                 // The correction in the M-orthogonal complement of the kept modes (the truncated
                 // ones, which lie above the modes judged): [K_II − λ M_II, M_II Φ; Φᵀ M_II, 0].
                 let (ni, nk) = (b.interior.len(), b.kept.ncols());
-                let mi = Mat::from_fn(ni, ni, |p, q| m[(b.interior[p], b.interior[q])]);
-                let mphi = &mi * &b.kept;
                 let kd = Mat::from_fn(ni + nk, ni + nk, |p, q| match (p < ni, q < ni) {
-                    (true, true) => k[(b.interior[p], b.interior[q])] - lambda * mi[(p, q)],
-                    (true, false) => mphi[(p, q - ni)],
-                    (false, true) => mphi[(q, p - ni)],
+                    (true, true) => k_rows[(p, b.interior[q])] - lambda * b.m_ii[(p, q)],
+                    (true, false) => b.m_phi[(p, q - ni)],
+                    (false, true) => b.m_phi[(q, p - ni)],
                     (false, false) => 0.0,
                 });
-                let r = Mat::from_fn(ni + nk, 1, |i, _| if i < ni { r_full[(b.interior[i], 0)] } else { 0.0 });
+                let r = Mat::from_fn(ni + nk, 1, |i, _| if i < ni { r_i[(i, 0)] } else { 0.0 });
                 let c = kd.partial_piv_lu().solve(&r);
                 drop += (0..ni).map(|i| r[(i, 0)] * c[(i, 0)]).sum::<f64>();
             }

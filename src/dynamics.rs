@@ -853,14 +853,16 @@ impl System {
         s.frames[0].point_rotation(&m).1
     }
 
-    /// Frame gap of body k: max(|u_A|, |u_B⊥|, |φ̄3| L_k), m.
+    /// Frame gap of body k: max(|u_A|, |u_B⊥|), and |φ̄3| L_k with the paper's frame rates, m.
     fn gap(&self, k: usize, z: &[f64]) -> f64 {
         let b = &self.model.bodies[k];
         let y = self.model.body_slice(k, z);
         // The seven rows it needs (not all twelve of both nodes: node B of the outer body is the tip,
         // whose rows are full for a reduced body).
         let perp = b.node_b.value(0, y).hypot(b.node_b.value(1, y));
-        b.node_a.displacement(y).norm().max(perp).max(0.5 * (b.node_a.value(5, y) + b.node_b.value(5, y)).abs() * b.length)
+        // The frames follow the nodes' mean twist only with the paper's rates (`Frame::updated`).
+        let twist = if self.settings.paper_frame_rates { 0.5 * (b.node_a.value(5, y) + b.node_b.value(5, y)).abs() * b.length } else { 0.0 };
+        b.node_a.displacement(y).norm().max(perp).max(twist)
     }
 
     /// Updates the frame of body k from its boundary nodes (Eqs. 41-54) and re-expresses the body's

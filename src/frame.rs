@@ -307,15 +307,24 @@ impl Frame {
     }
 
     /// The updated frame from the motion of boundary nodes A and B (Eqs. 41-54): origin at A, x3 along
-    /// the chord A→B, mean twist about it, ω from B's velocity; a_c and α as `rates` says. `self` is
+    /// the chord A→B, twisted as predicted (with the paper's rates the nodes' mean twist, Eq. 44), ω from
+    /// B's velocity; a_c and α as `rates` says. `self` is
     /// the frame predicted over the step (or already updated in it). Returns the new frame.
     pub fn updated(&self, a: &NodeMotion, b: &NodeMotion, rates: FrameRates, spin: &Vector3<f64>) -> Frame {
         let w = skew(&self.omega);
         let al = skew(&self.alpha);
         // Origin follows node A (Eqs. 41-43).
         let (xc, vc, ac) = self.point_kinematics(a);
-        // Mean twist about the beam axis (Eq. 44) and the rotated basis (Eq. 45).
-        let phi3 = 0.5 * (a.phi[2] + b.phi[2]);
+        // The twist about the beam axis: the paper's mean of the nodes' (Eq. 44) with its rates (Eq. 51);
+        // otherwise none, so that the frame keeps the twist it was predicted with, the blade root's rigid
+        // rotation, as its twist rate does, and the elastic twist stays in the nodes' φ3. Following the
+        // nodes' mean twist while the re-expression is first order, a blade whose first torsion mode lies
+        // below the rotor speed (G J = 1e5, 1.5 rad/s at 12 rad/s) grew from a tip pulse without bound,
+        // full FE model and reduced ones alike (flap 0.011 m -> 1.8 m in 20 s; 0.011-0.014 m so).
+        let phi3 = match rates {
+            FrameRates::NodeAccelerations => 0.5 * (a.phi[2] + b.phi[2]),
+            _ => 0.0,
+        };
         let (s, c) = phi3.sin_cos();
         let n1 = Vector3::new(c, s, 0.0);
         let n2 = Vector3::new(-s, c, 0.0);

@@ -72,12 +72,18 @@ impl SpeedCheck {
     }
 
     /// The largest relative frequency error (ω_reduced / ω_FE − 1, estimated) of the lowest `modes`
-    /// flexible fixed-base modes of `model` at rotor speed Ω, with the frames of the undeformed model.
+    /// flexible fixed-base modes of `model` at rotor speed Ω and of those below 3 Ω (at most 12), with
+    /// the frames of the undeformed model.
     pub fn error_at(&self, model: &Model, frames: &[Frame], hub: &HubPose, omega: f64, geometric_stiffness: bool) -> Result<f64, String> {
         let (freqs, shapes) = crate::analysis::fixed_base_modes(model, frames, hub, omega, geometric_stiffness)?;
         // Skip rigid-body modes (a hinge's rotation): below 1e-6 of the highest frequency kept.
         let top = freqs.iter().copied().fold(0.0, f64::max);
-        let flexible: Vec<usize> = (0..freqs.len()).filter(|&j| freqs[j] > 1e-6 * top).take(self.modes).collect();
+        // The `modes` lowest flexible ones, and those below 3 Ω (the rotor's 3P harmonic, where a
+        // turbine excites its blades) up to `MOST`: a blade whose torsion modes lie low has its flap
+        // modes above the lowest few (issue 18's blade with G J = 1e5 at 12 rad/s: four torsion modes
+        // below the first flap mode, whose frequency the default model put 0.7 % high, the tenth 7 %).
+        const MOST: usize = 12;
+        let flexible: Vec<usize> = (0..freqs.len()).filter(|&j| freqs[j] > 1e-6 * top).enumerate().take_while(|&(rank, j)| rank < self.modes || (freqs[j] <= 3.0 * omega.abs() && rank < MOST)).map(|(_, j)| j).collect();
         // The stiffness's interior rows at this speed, once per body for all the modes judged.
         let k_rows: Vec<Mat<f64>> = self
             .bodies
@@ -110,9 +116,11 @@ impl SpeedCheck {
                 let c = kd.partial_piv_lu().solve(&r);
                 drop += (0..ni).map(|i| r[(i, 0)] * c[(i, 0)]).sum::<f64>();
             }
-            // ω = √λ: δω/ω = δλ / 2λ; the estimate of λ_FE must stay positive.
-            let lambda_fe = (lambda - drop).max(1e-12 * lambda);
-            worst = worst.max((lambda / lambda_fe).sqrt() - 1.0);
+            // ω = √λ: δω/ω = δλ / 2λ. A correction of λ itself or more (λ_FE ≤ 0) means the mode lies
+            // above an interior mode the basis leaves out, which the estimate does not hold: reported
+            // as 100 %, the basis misses a mode there.
+            let lambda_fe = lambda - drop;
+            worst = worst.max(if lambda_fe > 0.0 { ((lambda / lambda_fe).sqrt() - 1.0).min(1.0) } else { 1.0 });
         }
         Ok(worst)
     }

@@ -15,7 +15,7 @@ use crate::frame::Frame;
 
 /// Relative accuracy asked of the reduced model's fixed-base frequencies.
 pub const TOLERANCE: f64 = 1e-2;
-/// How many of the lowest flexible fixed-base modes are judged.
+/// How many of the lowest flexible fixed-base modes are judged (and those below 3 Ω, `cms::speed`).
 pub const MODES: usize = 4;
 
 /// The estimator with what is known of its range so far.
@@ -30,21 +30,33 @@ pub struct SpeedWatch {
     pub good: (f64, f64),
     /// The first speeds known to miss it, below and above, rad/s.
     pub bad: (Option<f64>, Option<f64>),
+    /// The accuracy the range is judged at: `TOLERANCE`, or for `modes = "auto"` (which chooses its
+    /// modes for the outputs, not for every frequency) twice the estimate at its own speed if larger.
+    tolerance: f64,
+    /// Whether the modes were chosen by `modes = "auto"`.
+    auto: bool,
     warned: bool,
 }
 
 impl SpeedWatch {
-    pub fn new(check: SpeedCheck, frames: Vec<Frame>, hub: HubPose, modes_omega: f64) -> Self {
-        SpeedWatch { check, frames, hub, modes_omega, good: (modes_omega, modes_omega), bad: (None, None), warned: false }
+    pub fn new(check: SpeedCheck, frames: Vec<Frame>, hub: HubPose, modes_omega: f64, auto: bool) -> Self {
+        SpeedWatch { check, frames, hub, modes_omega, good: (modes_omega, modes_omega), bad: (None, None), tolerance: TOLERANCE, auto, warned: false }
     }
 
     /// The estimate at the modes' own speed: a message when the basis misses the tolerance even there.
+    /// `modes = "auto"` meets its own tolerance in the outputs (tip x̄1, root F1) and may leave modes
+    /// that do not load them (edgewise, torsional) inexact: no message, and the range is judged
+    /// against twice its own estimate (with an estimate of 50 % or more, nothing is watched).
     pub fn at_own_speed(&mut self, scene: &Scene) -> Option<String> {
         let e = self.check.error_at(&scene.sys.model, &self.frames, &self.hub, self.modes_omega, scene.cfg.geometric_stiffness).ok()?;
+        if self.auto {
+            self.tolerance = TOLERANCE.max(2.0 * e);
+            return None;
+        }
         (e > TOLERANCE).then(|| {
             self.warned = true;
             format!(
-                "warning: at modes_omega = {:.3} rad/s itself the reduced model's {MODES} lowest fixed-base frequencies are estimated {:.2} % off the full FE model's (tolerance {:.0} %): keep more modes (modes, modes = auto)",
+                "warning: at modes_omega = {:.3} rad/s itself the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times that speed are estimated up to {:.2} % off the full FE model's (tolerance {:.0} %): keep more modes (modes, modes = auto)",
                 self.modes_omega,
                 100.0 * e,
                 100.0 * TOLERANCE
@@ -54,7 +66,7 @@ impl SpeedWatch {
 
     fn meets(&self, scene: &Scene, omega: f64) -> bool {
         let model = &scene.sys.model;
-        self.check.error_at(model, &self.frames, &self.hub, omega, scene.cfg.geometric_stiffness).is_ok_and(|e| e <= TOLERANCE)
+        self.check.error_at(model, &self.frames, &self.hub, omega, scene.cfg.geometric_stiffness).is_ok_and(|e| e <= self.tolerance)
     }
 
     /// The range's edge between a good and a bad speed, by bisection to 1 % of the interval.
@@ -85,6 +97,10 @@ impl Scene {
     /// speed, rad/s), and logs a warning the first time it lies outside. Nothing for a full FE model.
     pub(super) fn check_speed(&mut self, omega: f64) {
         let Some(mut w) = self.speed.take() else { return };
+        if w.tolerance >= 1.0 {
+            self.speed = Some(w);
+            return;
+        }
         let omega = omega.abs();
         if omega > w.good.1 && w.bad.1.is_none_or(|b| omega < b) {
             // Probe beyond the speed, so that a slowly rising speed does not probe at every step.
@@ -107,7 +123,7 @@ impl Scene {
                 w.bad.0 = Some(b);
             }
         }
-        if !w.warned && (omega > w.good.1 || omega < w.good.0) {
+        if !w.warned && w.tolerance < 1.0 && (omega > w.good.1 || omega < w.good.0) {
             w.warned = true;
             self.messages.push(format!("warning: {}", w.note(omega)));
         }
@@ -117,7 +133,7 @@ impl Scene {
     /// Why a step may fail or be inaccurate at this rotor speed, if it lies outside the reduced
     /// model's accurate range.
     pub(super) fn speed_note(&self, omega: f64) -> Option<String> {
-        self.speed.as_ref().filter(|w| omega.abs() > w.good.1 || omega.abs() < w.good.0).map(|w| w.note(omega.abs()))
+        self.speed.as_ref().filter(|w| w.tolerance < 1.0 && (omega.abs() > w.good.1 || omega.abs() < w.good.0)).map(|w| w.note(omega.abs()))
     }
 }
 
@@ -128,9 +144,9 @@ impl SpeedWatch {
             (lo, hi) => format!("{} to {} rad/s", lo.map_or("0".to_string(), |_| format!("{:.3}", self.good.0)), hi.map_or("beyond".to_string(), |_| format!("{:.3}", self.good.1))),
         };
         format!(
-            "the rotor speed {omega:.3} rad/s is outside the range where the reduced model's modes, built at modes_omega = {:.3} rad/s, keep its {MODES} lowest fixed-base frequencies within {:.0} % of the full FE model's ({range}); set modes_omega near {omega:.3} rad/s, or keep more modes (modes, modes = auto) if the error is the basis's at any speed",
+            "the rotor speed {omega:.3} rad/s is outside the range where the reduced model's modes, built at modes_omega = {:.3} rad/s, keep its {MODES} lowest fixed-base frequencies and those below 3 times the speed within {:.0} % of the full FE model's ({range}); set modes_omega near {omega:.3} rad/s, or keep more modes (modes, modes = auto) if the error is the basis's at any speed",
             self.modes_omega,
-            100.0 * TOLERANCE
+            100.0 * self.tolerance
         )
     }
 }

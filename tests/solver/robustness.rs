@@ -42,6 +42,8 @@ pub enum SceneKind {
     Section5,
     LargeDeflection,
     FastRotation,
+    /// The fast rotation with G J = 1e5: the first torsion mode (1.5 rad/s) far below the rotor speed.
+    SoftTorsion,
     FreeVibration,
     FreeSpin,
 }
@@ -96,9 +98,10 @@ pub fn setup(scene: SceneKind, model: Model, method: Method, fast_end: f64) -> S
             let cfg = SceneConfig { blade: BladeSource::Uniform(u), root_joint: RootJoint::Clamped, damping_ratio: 0.2, scene_load: false, load_radius: 10.0, ..base };
             (cfg, 0.02, 40.0, ramp_load)
         }
-        SceneKind::FastRotation => {
+        SceneKind::FastRotation | SceneKind::SoftTorsion => {
             let length = 31.623;
-            let u = UniformBlade { length, area: 0.1, i1: 0.1, i2: 0.01, k: 1e7 / (1e10 / 2.6), twist: 0.0, e: 1e10, g: 1e10 / 2.6, rho: 1000.0 };
+            let gj = if scene == SceneKind::SoftTorsion { 1e5 } else { 1e7 };
+            let u = UniformBlade { length, area: 0.1, i1: 0.1, i2: 0.01, k: gj / (1e10 / 2.6), twist: 0.0, e: 1e10, g: 1e10 / 2.6, rho: 1000.0 };
             let cfg = SceneConfig { blade: BladeSource::Uniform(u), root_joint: RootJoint::PrescribedSpeed, scene_load: false, load_radius: length, dt: 0.005, modes_omega: Some(12.0), ..base };
             (cfg, 0.01, fast_end, fast_inputs)
         }
@@ -136,6 +139,8 @@ pub struct Record {
     pub flaps: Vec<[f64; 3]>,
     /// Whether the integrator conserves energy (Newmark at α = 0, the trapezoidal rule).
     pub conservative: bool,
+    /// The scene's messages (warnings) over the run.
+    pub messages: Vec<String>,
     /// Largest rise of E_kin + E_strain + W_damp − W_ext above its start, over the largest energy.
     pub energy_gain: f64,
     /// Free vibration: the largest change of E_kin + E_strain − W_ext over 2-10 s, over the energy.
@@ -147,6 +152,7 @@ pub struct Record {
 pub fn run(setup: &Setup, with_energy: bool) -> Result<Record, String> {
     let mut s = Scene::new(&setup.cfg).map_err(|e| format!("refused at initialization: {e}"))?;
     let steps = (setup.t_end / setup.h).round() as usize;
+    let mut messages = s.take_messages();
     let first = s.outputs();
     let balance = |o: &flexblade::scene::Outputs| o.kinetic_energy + o.strain_energy + o.damping_work - o.external_work;
     let (b0, h0) = (balance(&first), first.angular_momentum);
@@ -159,6 +165,7 @@ pub fn run(setup: &Setup, with_energy: bool) -> Result<Record, String> {
         if !(lm.tip.iter().chain(&lm.root_force).chain(&lm.root_moment).all(|x| x.is_finite())) {
             return Err(format!("non-finite outputs at t = {t:.3} s"));
         }
+        messages.extend(s.take_messages());
         times.push(t);
         tips.push([lm.tip_flap, lm.tip_edge, 0.0]);
         forces.push(lm.root_force);
@@ -179,7 +186,7 @@ pub fn run(setup: &Setup, with_energy: bool) -> Result<Record, String> {
     }
     let e_ref = e2.map_or(1.0, |(_, e): (f64, f64)| e.abs().max(1e-300));
     let conservative = setup.cfg.integrator == Integrator::Newmark && setup.cfg.alpha == 0.0;
-    Ok(Record { times, tips, forces, flaps, conservative, energy_gain: gain / scale.max(1e-300), energy_drift: drift / e_ref, momentum_drift: hdrift })
+    Ok(Record { times, tips, forces, flaps, conservative, messages, energy_gain: gain / scale.max(1e-300), energy_drift: drift / e_ref, momentum_drift: hdrift })
 }
 
 fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
@@ -253,7 +260,7 @@ pub fn criteria(scene: SceneKind, model: Model) -> Vec<Criterion> {
     match scene {
         SceneKind::Section5 => vec![c("tip deflection", tips, all, pick(1e-2, 1e-2, 0.3)), c("root force", forces, all, pick(1e-2, 1e-2, 5e-2))],
         SceneKind::LargeDeflection => vec![c("tip deflection", tips, all, pick(1e-2, 1e-2, 5e-2)), c("root force", forces, all, 1e-2)],
-        SceneKind::FastRotation => vec![
+        SceneKind::FastRotation | SceneKind::SoftTorsion => vec![
             c("flapwise tip deflection after the pulse", flap, (8.0, 9.5), pick(5e-2, 6e-2, 0.6)),
             c("root force up to the pulse's ringing", forces, (0.0, 9.5), pick(2e-2, 2e-2, 0.1)),
         ],
@@ -265,14 +272,39 @@ pub fn criteria(scene: SceneKind, model: Model) -> Vec<Criterion> {
 /// The judgement of one cell: empty when it passes, else what failed.
 pub fn judge(scene: SceneKind, model: Model, rec: &Record, full: Option<&Record>) -> Vec<String> {
     let mut fails = Vec::new();
-    if scene != SceneKind::FastRotation && rec.energy_gain > 1e-3 {
+    let driven = matches!(scene, SceneKind::FastRotation | SceneKind::SoftTorsion);
+    if !driven && rec.energy_gain > 1e-3 {
         fails.push(format!("energy appeared: E_kin + E_strain + W_damp − W_ext rose by {:.2e} of the largest energy (limit 1e-3)", rec.energy_gain));
     }
     if scene == SceneKind::FreeVibration && rec.conservative && rec.energy_drift > 5e-4 {
         fails.push(format!("energy drift over 2-10 s {:.2e} (limit 5e-4)", rec.energy_drift));
     }
+    if driven {
+        // At constant speed after the pulse the blade is a damped, linearly stable system: its flapwise
+        // ringing may not grow. Its largest amplitude over the last 5 s against that over 8.5-13.5 s.
+        let peak = |from: f64, to: f64| rec.flaps.iter().zip(&rec.times).filter(|(_, t)| **t >= from && **t <= to).map(|(f, _)| f[0].abs()).fold(0.0, f64::max);
+        let end = *rec.times.last().unwrap();
+        let (early, late) = (peak(8.5, 13.5), peak(end - 5.0, end));
+        if late > 1.5 * early {
+            fails.push(format!("the flapwise ringing grows: {late:.3e} m over the last 5 s against {early:.3e} m after the pulse (limit 1.5 times)"));
+        }
+    }
     if scene == SceneKind::FreeSpin && rec.momentum_drift > 1e-4 {
         fails.push(format!("angular momentum drift {:.2e} (limit 1e-4)", rec.momentum_drift));
+    }
+    // The soft-torsion blade's four lowest modes are torsion modes, and the paper's mode counts keep
+    // torsion modes in the inner substructure: the default fixed-fixed 3 + 12 leaves out modes below
+    // 3 Ω (its 10th fixed-base frequency 7 % high, the tip's flap response after the pulse 32-39 % off).
+    // It must say so when it is built (the speed watch: "keep more modes"), and is not judged for
+    // accuracy. The fixed-free 9 + 12 is 87-92 % off; its error is at the interface, which the watch's
+    // estimate does not see (its flap mode 4.5 % high, 13.80 against 13.17 rad/s, estimated 1e-4): it is
+    // judged only to run, bounded. `modes = "auto"`, which chooses for the flapwise loads (10 + 12), is
+    // judged for accuracy.
+    if scene == SceneKind::SoftTorsion && model == Model::FixedFixed && !rec.messages.iter().any(|m| m.contains("keep more modes")) {
+        fails.push(format!("no warning that its modes miss the soft-torsion blade's flap modes (messages: {:?})", rec.messages));
+    }
+    if scene == SceneKind::SoftTorsion && matches!(model, Model::FixedFixed | Model::FixedFree) {
+        return fails;
     }
     if let Some(full) = full {
         for c in criteria(scene, model) {
@@ -285,7 +317,7 @@ pub fn judge(scene: SceneKind, model: Model, rec: &Record, full: Option<&Record>
     fails
 }
 
-pub const SCENES: [SceneKind; 5] = [SceneKind::Section5, SceneKind::LargeDeflection, SceneKind::FastRotation, SceneKind::FreeVibration, SceneKind::FreeSpin];
+pub const SCENES: [SceneKind; 6] = [SceneKind::Section5, SceneKind::LargeDeflection, SceneKind::FastRotation, SceneKind::SoftTorsion, SceneKind::FreeVibration, SceneKind::FreeSpin];
 pub const MODELS: [Model; 4] = [Model::Full, Model::FixedFixed, Model::FixedFree, Model::Auto];
 pub const METHODS: [Method; 2] = [Method::Newmark, Method::GeneralizedAlpha];
 
@@ -301,7 +333,7 @@ pub fn row(scene: SceneKind, fast_end: f64, methods: &[Method]) -> (Vec<String>,
                 Err(e) => failures.push(format!("{cell}: {e}")),
                 Ok(rec) => {
                     let devs: Vec<String> = full.as_ref().map_or(Vec::new(), |f| criteria(scene, model).iter().map(|c| format!("{} {:.1e}", c.what, deviation(&rec, f, c.window, c.of))).collect());
-                    lines.push(format!("{cell}: energy gain {:.1e}, drift {:.1e}, H1 {:.1e}; against full: {}", rec.energy_gain, rec.energy_drift, rec.momentum_drift, devs.join(", ")));
+                    lines.push(format!("{cell}: energy gain {:.1e}, drift {:.1e}, H1 {:.1e}; against full: {}; warnings {:?}", rec.energy_gain, rec.energy_drift, rec.momentum_drift, devs.join(", "), rec.messages.iter().filter(|m| m.contains("warning")).collect::<Vec<_>>()));
                     failures.extend(judge(scene, model, &rec, full.as_ref()).into_iter().map(|f| format!("{cell}: {f}")));
                     if model == Model::Full {
                         full = Some(rec);
@@ -334,6 +366,11 @@ fn large_deflection_row() {
 #[test]
 fn fast_rotation_row() {
     check_row(SceneKind::FastRotation);
+}
+
+#[test]
+fn soft_torsion_row() {
+    check_row(SceneKind::SoftTorsion);
 }
 
 #[test]

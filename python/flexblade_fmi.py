@@ -18,9 +18,19 @@ def set_values(fmu, variables, values):
             fmu.setString([v.valueReference], [value])
 
 
+# Every logger registered with fmpy's native logger proxy, kept for the life of the process: the proxy
+# (fmpy/logging, one per process) holds the C pointer of the last logger registered, not a reference to
+# it, and fmpy's default callbacks forward through that pointer too. Once the callbacks of a finished
+# instance were collected, the next FMU that logged through the proxy called freed memory: the
+# fmucontainer runtime, which logs while it instantiates, crashed the test process (segfault in
+# fmi2Instantiate after test_guid_mismatch).
+_REGISTERED = []
+
+
 def logger_callbacks(logger):
     """fmi2 callback functions with fmpy's allocator and `logger(component, instance_name, status,
-    category, message)` as the logger (kept alive by fmpy's logger proxy)."""
+    category, message)` as the logger, registered with fmpy's logger proxy and kept alive for the
+    process (see _REGISTERED)."""
     from fmpy.fmi1 import calloc, free
     from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
                            fmi2CallbackLoggerTYPE)
@@ -30,4 +40,5 @@ def logger_callbacks(logger):
     callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     addLoggerProxy(ctypes.byref(callbacks))
+    _REGISTERED.append(callbacks)
     return callbacks

@@ -10,6 +10,7 @@ from fmpy import simulate_fmu
 from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime, fmi2Terminated
 
 from conftest import FMICallException, Log
+from flexblade_fmi import logger_callbacks
 
 OUTPUTS = ["tip.x1", "root.F1", "rotor.speed", "frame2.omega1"]
 
@@ -259,14 +260,9 @@ def test_relative_blade_file_is_found_in_resources(fmu_path):
 
 def test_guid_mismatch(md, unzipdir):
     log = Log()
-    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(log)
-    try:
-        from fmpy.logging import addLoggerProxy
-        addLoggerProxy(ctypes.byref(callbacks))
-    except Exception:
-        pass
+    # Through logger_callbacks, which keeps the logger alive after the test (fmpy's proxy holds only its
+    # C pointer, and a later FMU that logs through the proxy would call freed memory).
+    callbacks = logger_callbacks(log)
     fmu = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=unzipdir,
                     modelIdentifier=md.coSimulation.modelIdentifier)
     with pytest.raises(Exception, match="Failed to instantiate"):

@@ -1027,6 +1027,18 @@ impl System {
         }
     }
 
+    /// The iteration matrix of a step of length `dt` at state `s` (Eq. 39) as the step assembles it,
+    /// its constraint border scaled by `cscale` (returned too): the border rows and columns divided by
+    /// it give the unscaled [K̂ Bᵀ; B 0]. For reports (its condition number); the factorization kept by
+    /// the step is left untouched, since the next step refactors from its own source.
+    pub fn iteration_matrix(&mut self, s: &State, dt: f64) -> (faer::Mat<f64>, f64) {
+        let (a0, a1) = self.settings.newmark.coefficients(dt);
+        self.form_matrices(&s.frames);
+        self.residual(s, &StepInputs::default(), (a0, a1, 1.0), true);
+        self.factored.invalidate();
+        (self.kkt.as_ref().expect("K̂ storage").assembled(), self.cscale)
+    }
+
     /// Assembles and factorizes K̂ at its source, as the step that recorded it did.
     fn rebuild_factors(&mut self, k: &KSource, inputs: &StepInputs) -> Result<(), SolverError> {
         self.factored.invalidate();

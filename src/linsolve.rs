@@ -120,6 +120,15 @@ impl SparseKkt {
         self.cursor += 1;
     }
 
+    /// The assembled values as a dense matrix (between a refill and `factorize`, which overwrites the
+    /// dense storage with the factors): for reports such as K̂'s condition number, not for the step.
+    pub fn assembled(&self) -> Mat<f64> {
+        match self.dense.as_ref() {
+            Some(d) => Mat::from_fn(self.n, self.n, |i, j| d.lu[j * d.ld + i]),
+            None => self.mat.to_dense(),
+        }
+    }
+
     /// True when the refill added exactly the pattern's entries.
     pub fn complete(&self) -> bool {
         self.cursor == self.slots.len()

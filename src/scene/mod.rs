@@ -294,6 +294,13 @@ impl Scene {
     pub fn blade(&self) -> &BladeTable {
         &self.table
     }
+    /// The iteration matrix [K̂ cs Bᵀ; cs B 0] a step of length `dt` from the current state assembles,
+    /// and its border scale cs (`System::iteration_matrix`; for reports).
+    pub fn iteration_matrix(&mut self, dt: f64) -> (faer::Mat<f64>, f64) {
+        let s = self.state.clone();
+        self.sys.iteration_matrix(&s, dt)
+    }
+
     pub fn system(&self) -> &System {
         &self.sys
     }

@@ -25,5 +25,6 @@ mod robustness;
 mod rotating_frequencies;
 mod rotation;
 mod rotor;
+mod scaling;
 mod section5;
 mod spin;

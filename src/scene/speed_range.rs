@@ -36,11 +36,13 @@ pub struct SpeedWatch {
     /// Whether the modes were chosen by `modes = "auto"`.
     auto: bool,
     warned: bool,
+    /// How many estimates were evaluated (each a reduced modal analysis and a few dense solves).
+    pub estimates: std::cell::Cell<usize>,
 }
 
 impl SpeedWatch {
     pub fn new(check: SpeedCheck, frames: Vec<Frame>, hub: HubPose, modes_omega: f64, auto: bool) -> Self {
-        SpeedWatch { check, frames, hub, modes_omega, good: (modes_omega, modes_omega), bad: (None, None), tolerance: TOLERANCE, auto, warned: false }
+        SpeedWatch { check, frames, hub, modes_omega, good: (modes_omega, modes_omega), bad: (None, None), tolerance: TOLERANCE, auto, warned: false, estimates: std::cell::Cell::new(0) }
     }
 
     /// The estimate at the modes' own speed: a message when the basis misses the tolerance even there.
@@ -48,6 +50,7 @@ impl SpeedWatch {
     /// that do not load them (edgewise, torsional) inexact: no message, and the range is judged
     /// against twice its own estimate (with an estimate of 50 % or more, nothing is watched).
     pub fn at_own_speed(&mut self, scene: &Scene) -> Option<String> {
+        self.estimates.set(self.estimates.get() + 1);
         let e = self.check.error_at(&scene.sys.model, &self.frames, &self.hub, self.modes_omega, scene.cfg.geometric_stiffness).ok()?;
         if self.auto {
             self.tolerance = TOLERANCE.max(2.0 * e);
@@ -66,6 +69,7 @@ impl SpeedWatch {
 
     fn meets(&self, scene: &Scene, omega: f64) -> bool {
         let model = &scene.sys.model;
+        self.estimates.set(self.estimates.get() + 1);
         self.check.error_at(model, &self.frames, &self.hub, omega, scene.cfg.geometric_stiffness).is_ok_and(|e| e <= self.tolerance)
     }
 
@@ -87,6 +91,12 @@ impl Scene {
         self.speed.as_ref().map(|w| w.check.error_at(&self.sys.model, &w.frames, &w.hub, omega, self.cfg.geometric_stiffness))
     }
 
+    /// How many estimates the speed watch has evaluated since the scene was built (None for a full FE
+    /// model): a few per run, whatever the speed does.
+    pub fn speed_estimates(&self) -> Option<usize> {
+        self.speed.as_ref().map(|w| w.estimates.get())
+    }
+
     /// The rotor speeds known so far to keep the reduced model within `TOLERANCE` (checked as the
     /// scene runs), rad/s; None for a full FE model.
     pub fn accurate_speeds(&self) -> Option<(f64, f64)> {
@@ -102,7 +112,10 @@ impl Scene {
             return;
         }
         let omega = omega.abs();
-        if omega > w.good.1 && w.bad.1.is_none_or(|b| omega < b) {
+        // Once an edge is known on a side (good and bad within 1 % of the interval), that side is not
+        // probed again: a speed between them kept probing below the known bad speed, and bisecting
+        // anew, at every step (issue 18's soft-torsion blade: 8 estimates a step over its speed-up).
+        if omega > w.good.1 && w.bad.1.is_none() {
             // Probe beyond the speed, so that a slowly rising speed does not probe at every step.
             let target = (1.25 * omega).max(omega + 0.1 * w.modes_omega.max(1.0));
             if w.meets(self, target) {
@@ -113,7 +126,7 @@ impl Scene {
                 w.bad.1 = Some(b);
             }
         }
-        if omega < w.good.0 && w.bad.0.is_none_or(|b| omega > b) {
+        if omega < w.good.0 && w.bad.0.is_none() {
             let target = (0.8 * omega - 0.1 * w.modes_omega.max(1.0)).max(0.0);
             if w.meets(self, target) {
                 w.good.0 = target;

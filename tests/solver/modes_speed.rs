@@ -78,3 +78,24 @@ fn modes_are_built_at_the_scene_speed() {
     assert_eq!(speed(&SceneConfig { scene_load: false, rotor_speed0: -3.0, ..SceneConfig::default() }), 3.0);
     assert_eq!(speed(&SceneConfig { scene_load: false, rotor_speed0: -3.0, modes_omega: Some(0.5), ..SceneConfig::default() }), 0.5);
 }
+
+/// The speed watch evaluates a few estimates per run whatever the speed does: on issue 18's blade with
+/// G J = 1e5, modes at 12 rad/s, driven from 0 to 12 rad/s over 5 s and held to 10 s, at most 20 for
+/// the fixed-fixed and the fixed-free model (measured 10 each). A speed between a known edge's good
+/// and bad sides re-probed and bisected at every step before: 1914 estimates for the fixed-fixed model,
+/// 32 s of the robustness matrix's soft-torsion row (1.4 s now).
+#[test]
+fn the_speed_watch_evaluates_a_few_estimates_per_run() {
+    let u = UniformBlade { length: 31.623, area: 0.1, i1: 0.1, i2: 0.01, k: 1e5 / (1e10 / 2.6), twist: 0.0, e: 1e10, g: 1e10 / 2.6, rho: 1000.0 };
+    for reduction in [Reduction::FixedFixed, Reduction::FixedFree] {
+        let cfg = SceneConfig { blade: BladeSource::Uniform(u.clone()), root_joint: RootJoint::PrescribedSpeed, scene_load: false, load_radius: 31.623, dt: 0.005, modes_omega: Some(12.0), reduction, ..SceneConfig::default() };
+        let mut s = Scene::new(&cfg).unwrap();
+        for k in 1..=1000 {
+            let t = k as f64 * 0.01;
+            s.advance(0.01, &Inputs { rotor_speed_in: 12.0 * (t / 5.0).min(1.0), ..Inputs::default() }).unwrap();
+        }
+        let n = s.speed_estimates().unwrap();
+        eprintln!("{reduction:?}: {n} estimates");
+        assert!(n <= 20, "{reduction:?}: the speed watch evaluated {n} estimates over a 10 s run");
+    }
+}

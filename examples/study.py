@@ -3,13 +3,17 @@ the fitted scaling exponents (scaling_fit.csv) and a short summary (summary.md) 
 
     .venv/bin/python examples/study.py [--dir out/study]
 
-pareto.png       speed against accuracy, every configuration of the Section 5 scene, with the Pareto front
+pareto.png       speed against accuracy, every configuration of the Section 5 scene, with the Pareto front; the
+                 generalized-alpha points (pareto.csv column integrator, rho_inf = 0.852) drawn as "P" in
+                 their family's colour, on the same front as the Newmark points
 convergence.png  the reference's convergence in dt, and mesh / substructure refinement of the full model
-stability.png    stable / inaccurate / failed runs over alpha and dt, with the failure reason per cell
+stability.png    stable / inaccurate / failed runs over alpha and dt, with the failure reason per cell (Newmark)
+stability_ga.png the same over generalized-alpha's rho_inf and dt (stability_ga.csv)
 scaling.png      wall time per step against elements per substructure and number of substructures
 pareto_reduction.png  the reduced configurations at the scene's dt against their reduction error alone (against
                  the full FE model with the same mesh, dt and alpha), with the auto points, their tolerances and
-                 the "near the front" verdict (NEAR_FACTOR) written to summary.md and auto_verdict.csv
+                 the "near the front" verdict (NEAR_FACTOR) written to summary.md and auto_verdict.csv; Newmark
+                 configurations only (the generalized-alpha points are on pareto.png)
 auto.png         the modes = "auto" models: reduction error against the full FE model with the same mesh,
                  dt and alpha, per tolerance (auto.csv; the auto points are also on pareto.png)
 """
@@ -25,6 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.ticker import FuncFormatter  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 # Time axis: the CPU time of the one thread running the scene. On an idle core it equals the wall time;
@@ -40,6 +45,10 @@ NEAR_FACTOR = 1.5
 SCENE_DT = "0.02"
 # The reduction error is drawn down to this floor; a full FE configuration (error 0 by definition) sits on it.
 RED_FLOOR = 1e-9
+
+
+# Minor labels of a log time axis spanning less than a few decades: 2 and 5 only (not every minor tick).
+MINOR_TICKS = FuncFormatter(lambda v, _: f"{v:g}" if v > 0 and round(v / 10 ** math.floor(math.log10(v))) in (2, 5) else "")
 
 
 def read(path):
@@ -62,8 +71,16 @@ def pareto_front(points):
     return front
 
 
+def is_ga(r):
+    """A pareto.csv row run with generalized-alpha (column integrator; absent in older CSVs: Newmark)."""
+    return r.get("integrator", "newmark") == "generalized-alpha"
+
+
+GA_MARKER = "P"
+
+
 def is_paper(r):
-    return r["dt"] == "0.02" and r["substructures"] == "2" and (
+    return r["dt"] == "0.02" and r["substructures"] == "2" and not is_ga(r) and (
         (r["family"] == "fixed-fixed" and r["label"] == "3+12") or (r["family"] == "fixed-free" and r["label"] == "9+12"))
 
 
@@ -80,18 +97,24 @@ def plot_pareto(d, summary):
         # criterion such as the energy balance (hollow, at its error); stopped by a step error (x, at the
         # ceiling, at the time it ran before failing).
         done = [r for r in rows if math.isfinite(num(r[key]))]
-        for fam, (c, m) in styles.items():
-            g = [r for r in done if r["family"] == fam and r["status"] not in FAILED]
-            if g:
-                ax.scatter([num(r[X]) for r in g], [num(r[key]) for r in g], c=c, marker=m, s=90 if fam.endswith("auto") else 24,
-                           label=fam + (" (tolerance 1e-1..1e-4)" if fam.endswith("auto") else ""), zorder=3 if fam.endswith("auto") else None)
-            h = [r for r in done if r["family"] == fam and r["status"] in FAILED]
-            if h:
-                ax.scatter([num(r[X]) for r in h], [num(r[key]) for r in h], facecolors="none", edgecolors=c, marker=m,
-                           s=24, label=None if g else fam)
-            f = [r for r in rows if r["family"] == fam and not math.isfinite(num(r[key]))]
-            if f:
-                ax.scatter([num(r[X]) for r in f], [ceiling] * len(f), c=c, marker="x", s=18, alpha=0.6)
+        for ga in (False, True):
+            for fam, (c, m) in styles.items():
+                sel = lambda r: r["family"] == fam and is_ga(r) == ga  # noqa: E731
+                lab = fam + (" (tolerance 1e-1..1e-4)" if fam.endswith("auto") else "")
+                if ga:
+                    rho = next((r["rho_inf"] for r in rows if sel(r)), "")
+                    m, lab = GA_MARKER, f"{fam}, generalized-α ρ∞ = {rho}"
+                g = [r for r in done if sel(r) and r["status"] not in FAILED]
+                if g:
+                    ax.scatter([num(r[X]) for r in g], [num(r[key]) for r in g], c=c, marker=m, s=90 if fam.endswith("auto") else (40 if ga else 24),
+                               label=lab, zorder=3 if fam.endswith("auto") or ga else None, edgecolors="k" if ga else None, linewidths=0.4 if ga else None)
+                h = [r for r in done if sel(r) and r["status"] in FAILED]
+                if h:
+                    ax.scatter([num(r[X]) for r in h], [num(r[key]) for r in h], facecolors="none", edgecolors=c, marker=m,
+                               s=40 if ga else 24, label=None if g else lab)
+                f = [r for r in rows if sel(r) and not math.isfinite(num(r[key]))]
+                if f:
+                    ax.scatter([num(r[X]) for r in f], [ceiling] * len(f), c=c, marker="x", s=18, alpha=0.6)
         for pool, colour, lab in [([r for r in done if r["status"] not in FAILED], "g", "Pareto front, runs passing every criterion"),
                                   (done, "0.5", "Pareto front, all completed runs")]:
             front = [pool[i] for i in pareto_front([(num(r[X]), num(r[key])) for r in pool])]
@@ -119,6 +142,7 @@ def plot_pareto(d, summary):
         ax.text(0.01, ceiling * 1.15, "step failed (x, at the time run before failing)", fontsize=7, color="r",
                 transform=ax.get_yaxis_transform())
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(MINOR_TICKS)
         ax.set_yscale("log")
         ax.set_ylim(1e-4, ceiling * 2.5)
         ax.set_xlabel(f"time for the 30 s scene, s (one core, in process, median of repeats; {'thread CPU' if X.startswith('cpu') else 'wall'} time)")
@@ -126,15 +150,22 @@ def plot_pareto(d, summary):
         ax.set_title(f"error in {title} against the full FE reference")
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=6.5, loc="lower left", ncol=2)
-    fig.suptitle("Speed against accuracy: every configuration of the Section 5 scene (2 x 10 elements unless 4 x 5)")
+    n_ga = sum(is_ga(r) for r in base)
+    fig.suptitle("Speed against accuracy: every configuration of the Section 5 scene (2 x 10 elements unless 4 x 5); "
+                 f"Newmark α = 0.08 unless {GA_MARKER} (generalized-α, {n_ga} points)" if n_ga else
+                 "Speed against accuracy: every configuration of the Section 5 scene (2 x 10 elements unless 4 x 5)", fontsize=10)
     fig.tight_layout()
     fig.savefig(d / "pareto.png", dpi=110)
     plt.close(fig)
-    n_fail = sum(r["status"] in FAILED for r in base)
-    summary.append(f"- Pareto: {len(base)} configurations, {n_fail} failed, "
-                   f"{sum(r['status'] == 'inaccurate' for r in base)} inaccurate, {sum(r['status'] == 'ok' for r in base)} ok.")
+    for ga, name in [(False, "Newmark"), (True, "generalized-α")]:
+        b = [r for r in base if is_ga(r) == ga]
+        if not b:
+            continue
+        n_fail = sum(r["status"] in FAILED for r in b)
+        summary.append(f"- Pareto, {name}: {len(b)} configurations, {n_fail} failed, "
+                       f"{sum(r['status'] == 'inaccurate' for r in b)} inaccurate, {sum(r['status'] == 'ok' for r in b)} ok.")
     for r in base:
-        if is_paper(r) or r["family"] == "full FE":
+        if is_paper(r) or r["family"] == "full FE" or is_ga(r):
             summary.append(f"  - {r['family']} {r['label']}: {r['n_dof']} DOF, {num(r[X]):.3f} s (wall {num(r['wall_median']):.3f} s), "
                            f"errors tip {num(r['err_tip1']):.2e}, F1 {num(r['err_F1']):.2e}, {r['status']} {r['reason']}")
 
@@ -149,7 +180,7 @@ def plot_pareto_reduction(d, summary):
     if "err_red_tip1" not in rows[0]:
         print("study.py: pareto.csv has no reduction errors (err_red_tip1), pareto_reduction.png skipped")
         return
-    rows = [r for r in rows if r["dt"] == SCENE_DT]
+    rows = [r for r in rows if r["dt"] == SCENE_DT and not is_ga(r)]
     auto = read(d / "auto.csv") if (d / "auto.csv").is_file() else []
     auto = [r for r in auto if r["dt"] == SCENE_DT]
     for r in auto:
@@ -211,6 +242,7 @@ def plot_pareto_reduction(d, summary):
         ax.text(0.99, RED_FLOOR * 2.2, "full FE: reduction error 0 by definition (drawn on the floor)", fontsize=6.5, color="0.3",
                 ha="right", transform=ax.get_yaxis_transform())
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(MINOR_TICKS)
         ax.set_yscale("log")
         ax.set_ylim(RED_FLOOR, ceiling * 2.5)
         ax.set_xlabel(f"time for the 30 s scene, s (one core, in process, median of repeats; {'thread CPU' if X.startswith('cpu') else 'wall'} time)")
@@ -346,11 +378,20 @@ SHORT = {"ok": "", "inaccurate": "", "energy": "E", "drift": "C", "gap": "G", "n
 
 
 def plot_stability(d, summary):
-    rows = read(d / "stability.csv")
+    plot_stability_map(d, summary, "stability.csv", "alpha", "α", "stability.png", "Newmark")
+    if (d / "stability_ga.csv").is_file():
+        plot_stability_map(d, summary, "stability_ga.csv", "rho_inf", "generalized-α ρ∞", "stability_ga.png", "generalized-α")
+    else:
+        print(f"study.py: {d / 'stability_ga.csv'} not found, stability_ga.png skipped")
+
+
+def plot_stability_map(d, summary, name, ykey, ylabel, png, integrator):
+    """One stability chart: a panel per (model, variant), cells over ykey (rows) and dt (columns)."""
+    rows = read(d / name)
     panels = sorted({(int(r["panel"]), r["model"], r["variant"]) for r in rows})
-    alphas = sorted({num(r["alpha"]) for r in rows})
+    alphas = sorted({num(r[ykey]) for r in rows})
     dts = sorted({num(r["dt"]) for r in rows})
-    ncol = 3
+    ncol = min(3, len(panels)) if len(panels) != 4 else 2
     nrow = math.ceil(len(panels) / ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(5.2 * ncol, 3.9 * nrow), squeeze=False)
     cmap = ListedColormap(COLORS)
@@ -359,7 +400,7 @@ def plot_stability(d, summary):
         for r in rows:
             if int(r["panel"]) != p:
                 continue
-            i, j = alphas.index(num(r["alpha"])), dts.index(num(r["dt"]))
+            i, j = alphas.index(num(r[ykey])), dts.index(num(r["dt"]))
             grid[i, j] = STATUS.index(r["status"])
             err = max(num(r["err_tip1"]), num(r["err_F1"]))
             if r["status"] in ("ok", "inaccurate"):
@@ -375,7 +416,7 @@ def plot_stability(d, summary):
         ax.set_xticks(range(len(dts)), [f"{x:g}" for x in dts], fontsize=7)
         ax.set_yticks(range(len(alphas)), [f"{a:g}" for a in alphas], fontsize=7)
         ax.set_xlabel("Δt, s", fontsize=8)
-        ax.set_ylabel("α", fontsize=8)
+        ax.set_ylabel(ylabel, fontsize=8)
         ax.set_title(f"{model} / {variant}", fontsize=9)
     for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
@@ -383,15 +424,16 @@ def plot_stability(d, summary):
     labels = ["stable (RMS error shown)", "inaccurate (> 5 %)", "E: energy balance > 5 % (value shown)", "C: constraint drift > 1e-6 L",
               "G: frame gap > 5 % of L_sub", "N: Newton not converged (t)", "NaN: state non-finite", "F: frame updates not converged",
               "S: other step error"]
-    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8)
-    fig.suptitle("Stability map of the Section 5 scene: cells are runs over 30 s; failure reason per cell")
-    fig.tight_layout(rect=(0, 0.06, 1, 0.97))
-    fig.savefig(d / "stability.png", dpi=110)
+    fig.legend(handles, labels, loc="lower center", ncol=5 if ncol > 2 else 3, fontsize=8)
+    fig.suptitle(f"Stability map of the Section 5 scene ({integrator}): cells are runs over 30 s; failure reason per cell",
+                 fontsize=12 if ncol > 2 else 10)
+    fig.tight_layout(rect=(0, 0.06 if ncol > 2 else 0.1, 1, 0.97))
+    fig.savefig(d / png, dpi=110)
     plt.close(fig)
     for p, model, variant in panels:
         rs = [r for r in rows if int(r["panel"]) == p]
         counts = {s: sum(r["status"] == s for r in rs) for s in STATUS}
-        summary.append(f"- stability {model} / {variant}: " + ", ".join(f"{k} {v}" for k, v in counts.items() if v))
+        summary.append(f"- stability ({integrator}) {model} / {variant}: " + ", ".join(f"{k} {v}" for k, v in counts.items() if v))
 
 
 def fit(x, y):

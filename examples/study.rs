@@ -16,7 +16,15 @@
 //!
 //! pareto.csv also has the reduction error err_red_tip1, err_red_F1 (issue 5, section 5): the same RMS
 //! error, but against the full FE model with the same mesh, substructures, Δt and α (0 for a full FE
-//! configuration), so that only the reduction error is measured; empty when that model fails.
+//! configuration), so that only the reduction error is measured; empty when that model fails. Its
+//! last two columns, `integrator` (newmark, generalized-alpha) and `rho_inf` (generalized-α only), mark
+//! the generalized-α points (issue 18, ρ∞ = 0.852), whose reduction error is against the full FE model
+//! with the same integrator. `iterations_per_step`: Newton iterations per step of the first repeat
+//! (frame updates included), a cost measure that the machine's load does not change.
+//!
+//! stability.csv is the map over Newmark's α and Δt; stability_ga.csv (issue 18) the same Δt grid over
+//! generalized-α's ρ∞ (columns `integrator`, `rho_inf` in place of `alpha`) for the full FE and the
+//! fixed-fixed 3+12 model, on the baseline scene and at the higher rotor speed.
 //!
 //! Definitions (the issue's): error = RMS over 10-30 s of (x − x_ref) / RMS of x_ref, for the tip's
 //! fixed-frame x̄1 and the root force F1, x_ref being the full FE model on the scene's mesh (2 × 10
@@ -27,7 +35,7 @@
 //! when the frame gap exceeds 5 % of the substructure length; it is inaccurate when it does not fail
 //! and an error exceeds 5 %.
 
-use flexblade::scene::{Inputs, Reduction, Scene, SceneConfig};
+use flexblade::scene::{Inputs, Integrator, Reduction, Scene, SceneConfig};
 use std::fmt::Write as _;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -252,6 +260,10 @@ fn reference_run(base: &SceneConfig, dt: f64) -> Run {
 
 // ---------------------------------------------------------------- section 1: speed against accuracy
 
+/// ρ∞ of the generalized-α points of the Pareto chart: damps the highest frequencies as Newmark at
+/// α = 0.08 does.
+const GA_PARETO_RHO_INF: f64 = 0.852;
+
 fn pareto(opts: &Opts) -> Reference {
     let base = &opts.base;
     // The reference and its convergence in Δt: the ladder from 0.04 s down to ref_dt / 2.
@@ -309,12 +321,25 @@ fn pareto(opts: &Opts) -> Reference {
         cases.push(("4 x 5 fixed-fixed", format!("{m} each"), reduced(&four, Reduction::FixedFixed, &m.to_string())));
         cases.push(("4 x 5 fixed-free", format!("{m} each"), reduced(&four, Reduction::FixedFree, &m.to_string())));
     }
+    // Generalized-α at ρ∞ = GA_PARETO_RHO_INF (issue 18): the full model and the paper's two reduced
+    // models over the scene's dt values, and the fixed-fixed models near the Newmark front at 0.02 s.
+    let ga = |c: SceneConfig| SceneConfig { integrator: Integrator::GeneralizedAlpha, rho_inf: GA_PARETO_RHO_INF, ..c };
+    for dt in [0.04, 0.02, 0.01, 0.005] {
+        cases.push(("full FE", format!("dt={dt} GA"), ga(SceneConfig { reduction: Reduction::Full, dt, ..base.clone() })));
+    }
+    for dt in [0.04, 0.02, 0.01] {
+        cases.push(("fixed-fixed", format!("3+12 dt={dt} GA"), ga(SceneConfig { dt, ..reduced(base, Reduction::FixedFixed, "3,12") })));
+        cases.push(("fixed-free", format!("9+12 dt={dt} GA"), ga(SceneConfig { dt, ..reduced(base, Reduction::FixedFree, "9,12") })));
+    }
+    for modes in ["1,3", "1,6", "2,9"] {
+        cases.push(("fixed-fixed", format!("{} dt=0.02 GA", modes.replace(',', "+")), ga(reduced(base, Reduction::FixedFixed, modes))));
+    }
     // The reduction error (issue 5, section 5): each configuration against the full FE model with the
-    // same mesh, substructures, Δt and α, so that the Δt error cancels. One run per distinct key; a
+    // same mesh, substructures, Δt and α (integrator and ρ∞), so that the Δt error cancels. One run per distinct key; a
     // full FE configuration is its own such model (error 0).
-    let mut same_models: Vec<((usize, usize, u64, u64), Option<Reference>)> = Vec::new();
+    let mut same_models: Vec<((usize, usize, u64, u64, u8, u64), Option<Reference>)> = Vec::new();
     let mut same_model = |cfg: &SceneConfig| -> Option<usize> {
-        let key = (cfg.substructures, cfg.elements, cfg.dt.to_bits(), cfg.alpha.to_bits());
+        let key = (cfg.substructures, cfg.elements, cfg.dt.to_bits(), cfg.alpha.to_bits(), cfg.integrator as u8, cfg.rho_inf.to_bits());
         if let Some(i) = same_models.iter().position(|(k, _)| *k == key) {
             return same_models[i].1.as_ref().map(|_| i);
         }
@@ -326,7 +351,7 @@ fn pareto(opts: &Opts) -> Reference {
         ok.then_some(same_models.len() - 1)
     };
     let same_index: Vec<Option<usize>> = cases.iter().map(|(_, _, cfg)| same_model(cfg)).collect();
-    let mut text = String::from("family,label,dt,substructures,elements,modes,n_dof,wall_median,wall_min,wall_max,cpu_median,err_tip1,err_F1,status,reason,err_red_tip1,err_red_F1\n");
+    let mut text = String::from("family,label,dt,substructures,elements,modes,n_dof,wall_median,wall_min,wall_max,cpu_median,err_tip1,err_F1,status,reason,err_red_tip1,err_red_F1,integrator,rho_inf,iterations_per_step\n");
     for (k, (family, label, cfg)) in cases.iter().enumerate() {
         // Timings: one thread, nothing else of the study running, median of the repeats.
         let (mut walls, mut cpus) = (Vec::new(), Vec::new());
@@ -353,7 +378,7 @@ fn pareto(opts: &Opts) -> Reference {
         eprintln!("pareto {k:>3}/{}: {family} {label}: {} DOF, {:.3} s, errors {et:.2e} {ef:.2e}, reduction errors {rt:.2e} {rf:.2e} {status}", cases.len(), r.n_dof, median(walls.clone()));
         writeln!(
             text,
-            "{family},{label},{},{},{},{},{},{},{},{},{},{},{},{status},{},{},{}",
+            "{family},{label},{},{},{},{},{},{},{},{},{},{},{},{status},{},{},{},{},{:.3}",
             cfg.dt,
             cfg.substructures,
             cfg.elements,
@@ -367,7 +392,12 @@ fn pareto(opts: &Opts) -> Reference {
             num(ef),
             csv_text(&reason),
             num(rt),
-            num(rf)
+            num(rf),
+            match cfg.integrator {
+                Integrator::Newmark => "newmark,".to_string(),
+                Integrator::GeneralizedAlpha => format!("generalized-alpha,{}", cfg.rho_inf),
+            },
+            r.iterations as f64 / r.steps.max(1) as f64
         )
         .unwrap();
     }
@@ -451,6 +481,9 @@ fn auto_modes(opts: &Opts, reference: Option<&Reference>) {
 
 // ---------------------------------------------------------------- section 2: stability map
 
+/// Generalized-α's ρ∞ on the vertical axis of the generalized-α stability panels (stability_ga.csv).
+const GA_RHO_INF: [f64; 9] = [0.0, 0.25, 0.5, 0.7, 0.8, 0.852, 0.9, 0.95, 1.0];
+
 fn stability(opts: &Opts, reference: Option<Reference>) {
     let base = &opts.base;
     let reference = reference.unwrap_or_else(|| Reference::of(&reference_run(base, opts.ref_dt)));
@@ -484,16 +517,34 @@ fn stability(opts: &Opts, reference: Option<Reference>) {
     ];
     let alphas = [0.0, 0.01, 0.02, 0.05, 0.08, 0.15, 0.3];
     let dts = [0.005, 0.01, 0.02, 0.04, 0.08, 0.2];
-    let mut jobs = Vec::new();
+    // The generalized-α panels (issue 18; stability_ga.csv): the same dt grid with ρ∞ on the vertical
+    // axis, for the full FE and the default fixed-fixed model on the baseline scene and at the higher
+    // rotor speed.
+    let ga_panels: Vec<(&str, String, SceneConfig, bool)> = vec![
+        ("full FE", "baseline".into(), full(base), false),
+        ("fixed-fixed 3+12", "baseline".into(), ff(base), false),
+        ("full FE", speed.clone(), full(&fast), true),
+        ("fixed-fixed 3+12", speed.clone(), ff(&fast), true),
+    ];
+    // (generalized-α, panel index in its CSV, configuration)
+    let mut jobs: Vec<(bool, usize, SceneConfig)> = Vec::new();
     for (p, (_, _, cfg, _)) in panels.iter().enumerate() {
         for &alpha in &alphas {
             for &dt in &dts {
-                jobs.push((p, SceneConfig { alpha, dt, ..cfg.clone() }));
+                jobs.push((false, p, SceneConfig { alpha, dt, ..cfg.clone() }));
+            }
+        }
+    }
+    for (p, (_, _, cfg, _)) in ga_panels.iter().enumerate() {
+        for &rho_inf in &GA_RHO_INF {
+            for &dt in &dts {
+                jobs.push((true, p, SceneConfig { integrator: Integrator::GeneralizedAlpha, rho_inf, dt, ..cfg.clone() }));
             }
         }
     }
     // Most expensive first, so that the two workers finish together.
-    jobs.sort_by(|a, b| (b.1.dt.recip() * (b.1.reduction == Reduction::Full) as u8 as f64 * 3.0 + b.1.dt.recip()).total_cmp(&(a.1.dt.recip() * (a.1.reduction == Reduction::Full) as u8 as f64 * 3.0 + a.1.dt.recip())));
+    let cost = |c: &SceneConfig| c.dt.recip() * (c.reduction == Reduction::Full) as u8 as f64 * 3.0 + c.dt.recip();
+    jobs.sort_by(|a, b| cost(&b.2).total_cmp(&cost(&a.2)));
     let next = AtomicUsize::new(0);
     let rows = Mutex::new(Vec::new());
     let started = Instant::now();
@@ -502,8 +553,8 @@ fn stability(opts: &Opts, reference: Option<Reference>) {
             sc.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some((p, cfg)) = jobs.get(i) else { break };
-                    let (model, variant, _, fast_ref) = &panels[*p];
+                    let Some((ga, p, cfg)) = jobs.get(i) else { break };
+                    let (model, variant, _, fast_ref) = if *ga { &ga_panels[*p] } else { &panels[*p] };
                     let r = simulate(cfg, T_END).unwrap_or_else(|e| panic!("{model} {variant}: {e}"));
                     let (et, ef) = if *fast_ref { reference_fast.errors(&r) } else { reference.errors(&r) };
                     let (status, reason) = match r.failure() {
@@ -512,10 +563,15 @@ fn stability(opts: &Opts, reference: Option<Reference>) {
                         None => ("ok".into(), String::new()),
                     };
                     let t_fail = r.step_error.as_ref().map_or(f64::NAN, |e| e.0);
+                    // stability.csv: the damping column is α; stability_ga.csv: the integrator and ρ∞.
+                    let (damping, damping_label) = if *ga {
+                        (format!("generalized-alpha,{}", cfg.rho_inf), format!("rho_inf={}", cfg.rho_inf))
+                    } else {
+                        (format!("{}", cfg.alpha), format!("alpha={}", cfg.alpha))
+                    };
                     let line = format!(
-                        "{p},{model},{},{},{},{status},{},{},{},{},{},{},{},{}",
+                        "{p},{model},{},{damping},{},{status},{},{},{},{},{},{},{},{}",
                         csv_text(variant),
-                        cfg.alpha,
                         cfg.dt,
                         num(t_fail),
                         num(et),
@@ -526,8 +582,9 @@ fn stability(opts: &Opts, reference: Option<Reference>) {
                         num(r.wall),
                         csv_text(&reason)
                     );
-                    eprintln!("stability {i:>3}/{}: {model} / {variant} alpha={} dt={}: {status} {reason}", jobs.len(), cfg.alpha, cfg.dt);
-                    rows.lock().unwrap().push(((*p, (cfg.alpha * 1e6) as i64, (cfg.dt * 1e6) as i64), line));
+                    eprintln!("stability {i:>3}/{}: {model} / {variant} {damping_label} dt={}: {status} {reason}", jobs.len(), cfg.dt);
+                    let y = if *ga { cfg.rho_inf } else { cfg.alpha };
+                    rows.lock().unwrap().push(((*ga, *p, (y * 1e6) as i64, (cfg.dt * 1e6) as i64), line));
                 }
             });
         }
@@ -535,12 +592,16 @@ fn stability(opts: &Opts, reference: Option<Reference>) {
     eprintln!("stability map: {} runs in {:.1} s on {} threads", jobs.len(), started.elapsed().as_secs_f64(), opts.threads);
     let mut rows = rows.into_inner().unwrap();
     rows.sort_by_key(|r| r.0);
-    let mut text = String::from("panel,model,variant,alpha,dt,status,t_fail,err_tip1,err_F1,energy_rel,drift_rel,gap_rel,wall,reason\n");
-    for (_, l) in rows {
-        text.push_str(&l);
-        text.push('\n');
+    let tail = "dt,status,t_fail,err_tip1,err_F1,energy_rel,drift_rel,gap_rel,wall,reason\n";
+    let mut text = format!("panel,model,variant,alpha,{tail}");
+    let mut text_ga = format!("panel,model,variant,integrator,rho_inf,{tail}");
+    for ((ga, ..), l) in rows {
+        let t = if ga { &mut text_ga } else { &mut text };
+        t.push_str(&l);
+        t.push('\n');
     }
     write(opts, "stability.csv", &text);
+    write(opts, "stability_ga.csv", &text_ga);
 }
 
 // ---------------------------------------------------------------- section 3: scaling

@@ -9,7 +9,11 @@ The cells (the map as of the study's first run, full FE and the paper's fixed-fi
 - fixed-fixed, alpha = 0.08, dt = 0.02 (the scene's own step): energy grows late in the run;
 - fixed-fixed, alpha = 0.15, dt = 0.2: completes with the energy balance off by about 110 %;
 - full FE, frames never updated, alpha = 0.3, dt = 0.2: Newton fails at about 7.6 s;
-- fixed-fixed at twice the rotor speed (P0 and Omega_n doubled), alpha = 0, dt = 0.2.
+- fixed-fixed at twice the rotor speed (P0 and Omega_n doubled), alpha = 0, dt = 0.2;
+and from the generalized-alpha panels (integrator = 1, docs/study/stability_ga.png):
+- full FE at twice the rotor speed, rho_inf = 0.852, dt = 0.2: Newton fails at about 25 s;
+- fixed-fixed at twice the rotor speed, rho_inf = 0.8, dt = 0.2: Newton fails at about 29 s;
+- fixed-fixed, rho_inf = 1 (the trapezoidal rule), dt = 0.005: completes, 23 % off the reference.
 Which of the two outcomes a cell has may change as the solver improves; the contract does not.
 """
 
@@ -33,6 +37,11 @@ CELLS = [
      10.0, 0.2),
     ("ff speed x2 alpha=0 dt=0.2", {"reduction": 1, "alpha": 0.0, "dt": 0.2, "P0": -70000.0, "Omega_n": 3.2},
      30.0, 0.2),
+    ("full GA 0.852 speed x2 dt=0.2", {"reduction": 0, "integrator": 1, "rho_inf": 0.852, "dt": 0.2, "P0": -70000.0,
+                                       "Omega_n": 3.2}, 30.0, 0.2),
+    ("ff GA 0.8 speed x2 dt=0.2", {"reduction": 1, "integrator": 1, "rho_inf": 0.8, "dt": 0.2, "P0": -70000.0,
+                                   "Omega_n": 3.2}, 30.0, 0.2),
+    ("ff GA 1 dt=0.005", {"reduction": 1, "integrator": 1, "rho_inf": 1.0, "dt": 0.005}, 8.0, 0.2),
 ]
 
 

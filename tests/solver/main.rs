@@ -28,3 +28,4 @@ mod rotor;
 mod scaling;
 mod section5;
 mod spin;
+mod nrel5mw_modes;

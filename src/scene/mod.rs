@@ -551,6 +551,15 @@ impl Scene {
                         }
                         Ok(n)
                     }
+                    // The failure of the step as asked, not only of its last 16th, which alone (a stalled
+                    // Newton on a sliver of the step) said little of what went wrong.
+                    Err(e2) if depth == 0 => Err(match (e, e2) {
+                        (SolverError::Step { time, reason }, SolverError::Step { time: t2, reason: r2 }) => SolverError::Step {
+                            time,
+                            reason: format!("{reason} (retried in halves down to 1/{} of the step; the smallest piece, to t = {t2:.6} s, failed too: {r2})", 1u32 << MAX_HALVINGS),
+                        },
+                        (_, e2) => e2,
+                    }),
                     Err(e2) => Err(e2),
                 }
             }

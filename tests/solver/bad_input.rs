@@ -62,7 +62,10 @@ fn a_diverging_step_is_an_error_and_leaves_the_scene_unchanged() {
     match &err {
         SolverError::Step { time, reason } => {
             assert!(*time > 0.1 && *time <= 0.12 + 1e-9, "time {time}");
-            assert!(!reason.is_empty());
+            // The reason is the whole step's, and says that the halvings failed too (it named only the
+            // last 16th of the step, whose stalled Newton said little).
+            assert!((*time - 0.12).abs() < 1e-9, "the failure of the step as asked, at its end: {time}");
+            assert!(reason.contains("retried in halves down to 1/16 of the step") && reason.contains("failed too"), "{reason}");
         }
         e => panic!("expected a step error, got {e}"),
     }

@@ -73,6 +73,17 @@ impl SpeedWatch {
         self.check.error_at(model, &self.frames, &self.hub, omega, scene.cfg.geometric_stiffness).is_ok_and(|e| e <= self.tolerance)
     }
 
+    /// The range's new edge on one side, from its good edge out to `target`: the target if it meets
+    /// the tolerance, else the edge found between them and the first speed known to miss.
+    fn probe(&self, scene: &Scene, good: f64, target: f64) -> (f64, Option<f64>) {
+        if self.meets(scene, target) {
+            (target, None)
+        } else {
+            let (g, b) = self.edge(scene, good, target);
+            (g, Some(b))
+        }
+    }
+
     /// The range's edge between a good and a bad speed, by bisection to 1 % of the interval.
     fn edge(&self, scene: &Scene, mut good: f64, mut bad: f64) -> (f64, f64) {
         for _ in 0..7 {
@@ -118,25 +129,13 @@ impl Scene {
         if omega > w.good.1 && w.bad.1.is_none() {
             // Probe beyond the speed, so that a slowly rising speed does not probe at every step.
             let target = (1.25 * omega).max(omega + 0.1 * w.modes_omega.max(1.0));
-            if w.meets(self, target) {
-                w.good.1 = target;
-            } else {
-                let (g, b) = w.edge(self, w.good.1, target);
-                w.good.1 = g;
-                w.bad.1 = Some(b);
-            }
+            (w.good.1, w.bad.1) = w.probe(self, w.good.1, target);
         }
         if omega < w.good.0 && w.bad.0.is_none() {
             let target = (0.8 * omega - 0.1 * w.modes_omega.max(1.0)).max(0.0);
-            if w.meets(self, target) {
-                w.good.0 = target;
-            } else {
-                let (g, b) = w.edge(self, w.good.0, target);
-                w.good.0 = g;
-                w.bad.0 = Some(b);
-            }
+            (w.good.0, w.bad.0) = w.probe(self, w.good.0, target);
         }
-        if !w.warned && w.tolerance < 1.0 && (omega > w.good.1 || omega < w.good.0) {
+        if !w.warned && (omega > w.good.1 || omega < w.good.0) {
             w.warned = true;
             self.messages.push(format!("warning: {}", w.note(omega)));
         }

@@ -6,7 +6,12 @@ use flexblade::newmark::Newmark;
 use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig, LAZY_REDUCED_MIN_DT};
 
 fn config(alpha: f64, dt: f64) -> SceneConfig {
-    SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..SceneConfig::full_fe() }
+    config_from(SceneConfig::full_fe(), alpha, dt)
+}
+
+/// The clamped, unloaded blade with `base`'s model, Newton tolerance 1e-10.
+fn config_from(base: SceneConfig, alpha: f64, dt: f64) -> SceneConfig {
+    SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..base }
 }
 
 /// A scene started in the first fixed-base mode with 0.1 m along x̄1 at the tip; returns it and ω1.
@@ -21,15 +26,21 @@ fn energy(s: &Scene) -> f64 {
     o.kinetic_energy + o.strain_energy
 }
 
-fn run_energy(alpha: f64, dt: f64, t_end: f64) -> (f64, f64, f64) {
-    let (mut s, w) = first_mode_scene(alpha, dt);
-    let e0 = energy(&s);
+/// Steps the free vibration to `t_end`: (final energy over the initial, largest relative change).
+fn energy_history(s: &mut Scene, dt: f64, t_end: f64) -> (f64, f64) {
+    let e0 = energy(s);
     let mut worst: f64 = 0.0;
     for _ in 0..(t_end / dt).round() as usize {
         s.advance(dt, &Inputs::default()).unwrap();
-        worst = worst.max((energy(&s) / e0 - 1.0).abs());
+        worst = worst.max((energy(s) / e0 - 1.0).abs());
     }
-    (energy(&s) / e0, worst, w)
+    (energy(s) / e0, worst)
+}
+
+fn run_energy(alpha: f64, dt: f64, t_end: f64) -> (f64, f64, f64) {
+    let (mut s, w) = first_mode_scene(alpha, dt);
+    let (ratio, worst) = energy_history(&mut s, dt, t_end);
+    (ratio, worst, w)
 }
 
 #[test]
@@ -117,17 +128,7 @@ fn lazy_energy(reduced: bool, tol: f64, dt: f64, t_end: f64) -> f64 {
     let cfg = SceneConfig { frame_update_tol: tol, ..config_from(base, 0.0, dt) };
     let mut s = Scene::new(&cfg).unwrap();
     s.start_in_fixed_base_mode(0, 0.1).unwrap();
-    let e0 = energy(&s);
-    let mut worst: f64 = 0.0;
-    for _ in 0..(t_end / dt).round() as usize {
-        s.advance(dt, &Inputs::default()).unwrap();
-        worst = worst.max((energy(&s) / e0 - 1.0).abs());
-    }
-    worst
-}
-
-fn config_from(base: SceneConfig, alpha: f64, dt: f64) -> SceneConfig {
-    SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, alpha, dt, newton_tol: 1e-10, ..base }
+    energy_history(&mut s, dt, t_end).1
 }
 
 #[test]

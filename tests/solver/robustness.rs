@@ -135,8 +135,6 @@ pub struct Record {
     pub tips: Vec<[f64; 3]>,
     /// Root force, fixed frame, N.
     pub forces: Vec<[f64; 3]>,
-    /// The flapwise tip deflection alone, (flap, 0, 0), m.
-    pub flaps: Vec<[f64; 3]>,
     /// Whether the integrator conserves energy (Newmark at α = 0, the trapezoidal rule).
     pub conservative: bool,
     /// The scene's messages (warnings) over the run.
@@ -157,7 +155,7 @@ pub fn run(setup: &Setup, with_energy: bool) -> Result<Record, String> {
     let balance = |o: &flexblade::scene::Outputs| o.kinetic_energy + o.strain_energy + o.damping_work - o.external_work;
     let (b0, h0) = (balance(&first), first.angular_momentum);
     let (mut gain, mut scale, mut e2, mut drift, mut hdrift) = (f64::NEG_INFINITY, 0.0_f64, None, 0.0_f64, 0.0_f64);
-    let (mut times, mut tips, mut forces, mut flaps) = (vec![0.0], vec![[first.tip_flap, first.tip_edge, 0.0]], vec![first.root_force], vec![[first.tip_flap, 0.0, 0.0]]);
+    let (mut times, mut tips, mut forces) = (vec![0.0], vec![[first.tip_flap, first.tip_edge, 0.0]], vec![first.root_force]);
     for k in 1..=steps {
         let t = k as f64 * setup.h;
         s.advance(setup.h, &(setup.inputs)(t)).map_err(|e| format!("failed at t = {t:.3} s: {e}"))?;
@@ -169,7 +167,6 @@ pub fn run(setup: &Setup, with_energy: bool) -> Result<Record, String> {
         times.push(t);
         tips.push([lm.tip_flap, lm.tip_edge, 0.0]);
         forces.push(lm.root_force);
-        flaps.push([lm.tip_flap, 0.0, 0.0]);
         if with_energy {
             let o = s.outputs();
             scale = scale.max(o.kinetic_energy.abs() + o.strain_energy.abs());
@@ -186,7 +183,7 @@ pub fn run(setup: &Setup, with_energy: bool) -> Result<Record, String> {
     }
     let e_ref = e2.map_or(1.0, |(_, e): (f64, f64)| e.abs().max(1e-300));
     let conservative = setup.cfg.integrator == Integrator::Newmark && setup.cfg.alpha == 0.0;
-    Ok(Record { times, tips, forces, flaps, conservative, messages, energy_gain: gain / scale.max(1e-300), energy_drift: drift / e_ref, momentum_drift: hdrift })
+    Ok(Record { times, tips, forces, conservative, messages, energy_gain: gain / scale.max(1e-300), energy_drift: drift / e_ref, momentum_drift: hdrift })
 }
 
 fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
@@ -194,31 +191,33 @@ fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
 }
 
 /// The reduced run's largest distance from the full run over `window` (s), relative to the full
-/// run's largest magnitude over the whole run, for the series `of` picks (tip deflection or root force).
-pub fn deviation(red: &Record, full: &Record, window: (f64, f64), of: fn(&Record) -> &Vec<[f64; 3]>) -> f64 {
+/// run's largest magnitude over the whole run, for the sample `of` picks at each communication point
+/// (tip deflection, its flapwise part, or root force).
+pub fn deviation(red: &Record, full: &Record, window: (f64, f64), of: fn(&Record, usize) -> [f64; 3]) -> f64 {
     let zero = [0.0; 3];
-    let scale = of(full).iter().map(|t| dist(t, &zero)).fold(0.0, f64::max);
-    let worst = of(red).iter().zip(of(full)).zip(&full.times).filter(|(_, t)| **t >= window.0 - 1e-9 && **t <= window.1 + 1e-9).map(|((a, b), _)| dist(a, b)).fold(0.0, f64::max);
+    let n = full.times.len();
+    let scale = (0..n).map(|i| dist(&of(full, i), &zero)).fold(0.0, f64::max);
+    let worst = (0..n).filter(|&i| full.times[i] >= window.0 - 1e-9 && full.times[i] <= window.1 + 1e-9).map(|i| dist(&of(red, i), &of(full, i))).fold(0.0, f64::max);
     worst / scale
 }
 
-fn tips(r: &Record) -> &Vec<[f64; 3]> {
-    &r.tips
+fn tips(r: &Record, i: usize) -> [f64; 3] {
+    r.tips[i]
 }
 
-fn forces(r: &Record) -> &Vec<[f64; 3]> {
-    &r.forces
+fn forces(r: &Record, i: usize) -> [f64; 3] {
+    r.forces[i]
 }
 
-fn flap(r: &Record) -> &Vec<[f64; 3]> {
-    &r.flaps
+fn flap(r: &Record, i: usize) -> [f64; 3] {
+    [r.tips[i][0], 0.0, 0.0]
 }
 
 /// A comparison with the full model: what is compared, over which window (s), within what limit
 /// (relative to the full model's largest magnitude of it over the run).
 pub struct Criterion {
     pub what: &'static str,
-    pub of: fn(&Record) -> &Vec<[f64; 3]>,
+    pub of: fn(&Record, usize) -> [f64; 3],
     pub window: (f64, f64),
     pub limit: f64,
 }
@@ -282,7 +281,7 @@ pub fn judge(scene: SceneKind, model: Model, rec: &Record, full: Option<&Record>
     if driven {
         // At constant speed after the pulse the blade is a damped, linearly stable system: its flapwise
         // ringing may not grow. Its largest amplitude over the last 5 s against that over 8.5-13.5 s.
-        let peak = |from: f64, to: f64| rec.flaps.iter().zip(&rec.times).filter(|(_, t)| **t >= from && **t <= to).map(|(f, _)| f[0].abs()).fold(0.0, f64::max);
+        let peak = |from: f64, to: f64| rec.tips.iter().zip(&rec.times).filter(|(_, t)| **t >= from && **t <= to).map(|(f, _)| f[0].abs()).fold(0.0, f64::max);
         let end = *rec.times.last().unwrap();
         let (early, late) = (peak(8.5, 13.5), peak(end - 5.0, end));
         if late > 1.5 * early {
@@ -345,12 +344,18 @@ pub fn row(scene: SceneKind, fast_end: f64, methods: &[Method]) -> (Vec<String>,
     (lines, failures)
 }
 
+/// Prints every cell's line (to stdout, which `examples/study.sh` keeps) and fails with the failing
+/// cells named.
+fn report(lines: &[String], failures: &[String], cells: usize) {
+    for l in lines {
+        println!("{l}");
+    }
+    assert!(failures.is_empty(), "{} of {cells} cells failed:\n{}", failures.len(), failures.join("\n"));
+}
+
 fn check_row(scene: SceneKind) {
     let (lines, failures) = row(scene, FAST_END, &METHODS);
-    for l in &lines {
-        eprintln!("{l}");
-    }
-    assert!(failures.is_empty(), "{} of {} cells failed:\n{}", failures.len(), MODELS.len() * METHODS.len(), failures.join("\n"));
+    report(&lines, &failures, MODELS.len() * METHODS.len());
 }
 
 #[test]
@@ -396,9 +401,6 @@ fn whole_matrix() {
         lines.extend(l);
         failures.extend(f);
     }
-    for l in &lines {
-        println!("{l}");
-    }
-    assert!(failures.is_empty(), "{} of {} cells failed:\n{}", failures.len(), SCENES.len() * MODELS.len() * methods.len(), failures.join("\n"));
+    report(&lines, &failures, SCENES.len() * MODELS.len() * methods.len());
 }
 

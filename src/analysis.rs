@@ -42,13 +42,18 @@ pub fn null_space(b: &Mat<f64>) -> Mat<f64> {
 
 /// Block-diagonal K and M of Eq. 56 for every body spinning at ω = [Ω, 0, 0] (moving components).
 pub fn eq56_matrices(model: &Model, omega: f64, geometric_stiffness: bool) -> (Mat<f64>, Mat<f64>) {
+    eq56_matrices_at(model, &vec![Vector3::new(omega, 0.0, 0.0); model.bodies.len()], geometric_stiffness)
+}
+
+/// Block-diagonal K and M of Eq. 56 with body k spinning at w[k] (moving components): Kg at
+/// Ω² = w1² + w2² (Eq. 9; cos² β Ω² for a blade coned by β), D(w).
+pub fn eq56_matrices_at(model: &Model, w: &[Vector3<f64>], geometric_stiffness: bool) -> (Mat<f64>, Mat<f64>) {
     let n = model.n_dof();
     let (mut k, mut m) = (Mat::zeros(n, n), Mat::zeros(n, n));
-    let w = Vector3::new(omega, 0.0, 0.0);
     for (i, b) in model.bodies.iter().enumerate() {
         let off = model.offsets[i];
-        let (d, s) = crate::substructure::Substructure::centrifugal_softening_terms(&w);
-        let kg = if geometric_stiffness { omega * omega } else { 0.0 };
+        let (d, s) = crate::substructure::Substructure::centrifugal_softening_terms(&w[i]);
+        let kg = if geometric_stiffness { w[i][0] * w[i][0] + w[i][1] * w[i][1] } else { 0.0 };
         let mut kk = b.ke.clone();
         kk.set_lincomb(&[(1.0, &b.ke), (kg, &b.kg_unit), (d[0], &b.s_diag[0]), (d[1], &b.s_diag[1]), (d[2], &b.s_diag[2]), (s[0], &b.s_sym[0]), (s[1], &b.s_sym[1]), (s[2], &b.s_sym[2])]);
         kk.for_each(|r, c, v| k[(off + r, off + c)] += v);
@@ -58,13 +63,17 @@ pub fn eq56_matrices(model: &Model, omega: f64, geometric_stiffness: bool) -> (M
 }
 
 /// Circular frequencies (ascending) and mode shapes (columns, in the model's coordinates, M-orthonormal)
-/// of the constrained model with the Eq. 56 stiffness at rotor speed Ω. The frames give the constraint
-/// geometry (the undeformed configuration with z = 0).
+/// of the constrained model with the Eq. 56 stiffness at rotor speed Ω about the hub's x1. The frames
+/// give the constraint geometry (the undeformed configuration with z = 0) and each body's spin,
+/// ω = Rᵀ (Ω R_hub ē1) in its components (Ω ē1 for frames aligned with the hub; coned or pitched
+/// frames see it turned).
 pub fn fixed_base_modes(model: &Model, frames: &[Frame], hub: &HubPose, omega: f64, geometric_stiffness: bool) -> Result<(Vec<f64>, Mat<f64>), String> {
     let z = vec![0.0; model.n_dof()];
     let b = constraint_jacobian(model, frames, &z, hub);
     let zb = null_space(&b);
-    let (k, m) = eq56_matrices(model, omega, geometric_stiffness);
+    let axis = hub.r * Vector3::x() * omega;
+    let w: Vec<Vector3<f64>> = frames.iter().map(|f| f.r.transpose() * axis).collect();
+    let (k, m) = eq56_matrices_at(model, &w, geometric_stiffness);
     let kr = zb.transpose() * &k * &zb;
     let mr = zb.transpose() * &m * &zb;
     let (vals, vecs) = modal::generalized_eigen(&kr, &mr)?;

@@ -8,25 +8,44 @@ use nalgebra::{Matrix3, Vector3};
 
 /// The prescribed motion the root rows hold the blade to: the hub centre x̄_hub and the hub rotation
 /// R_hub (fixed components; the inputs `hub.x*`, `hub.theta*`), then, in the hub's axes, the hub angle
-/// ψ about x1 (root joints 2 and 3) and the pitch about the root's x3.
+/// ψ about x1 (root joints 2 and 3), the precone β about the coned x2 and the pitch about the root's
+/// x3: the root is held at R_hub · R_x1(ψ) · R_x2(β) · R_x3(pitch).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HubPose {
     pub psi: f64,
     pub pitch: f64,
+    pub precone: f64,
     pub x: Vector3<f64>,
     pub r: Matrix3<f64>,
     /// `spin_vector`, formed once (the rows read it for every evaluation).
     spin: Vector3<f64>,
+    /// The direction of the coned blade axis, R_hub R_x1(ψ) (sin β, 0, cos β): the hub arm.
+    arm: Vector3<f64>,
+    /// R_x3(−pitch) R_x2(−β), which turns the root's body vectors of the rows against the hub; none
+    /// when both angles are zero.
+    root_turn: Option<Matrix3<f64>>,
 }
 
 impl HubPose {
-    pub fn new(psi: f64, pitch: f64, x: Vector3<f64>, r: Matrix3<f64>) -> Self {
-        HubPose { psi, pitch, x, r, spin: r * Vector3::new(0.0, -psi.sin(), psi.cos()) }
+    pub fn new(psi: f64, pitch: f64, precone: f64, x: Vector3<f64>, r: Matrix3<f64>) -> Self {
+        let (s, c) = psi.sin_cos();
+        let (sb, cb) = precone.sin_cos();
+        let root_turn = (pitch != 0.0 || precone != 0.0).then(|| rodrigues(&Vector3::new(0.0, 0.0, -pitch)) * rodrigues(&Vector3::new(0.0, -precone, 0.0)));
+        HubPose { psi, pitch, precone, x, r, spin: r * Vector3::new(0.0, -s, c), arm: r * Vector3::new(sb, -s * cb, c * cb), root_turn }
     }
 
-    /// The hub at the origin, unrotated, at angle ψ with the given pitch.
+    /// The hub at the origin, unrotated, at angle ψ with the given pitch and no precone.
     pub fn fixed(psi: f64, pitch: f64) -> Self {
-        HubPose::new(psi, pitch, Vector3::zeros(), Matrix3::identity())
+        HubPose::new(psi, pitch, 0.0, Vector3::zeros(), Matrix3::identity())
+    }
+
+    /// The rotation the root is held at, R_hub · R_x1(ψ) · R_x2(β) · R_x3(pitch), fixed components.
+    pub fn root_rotation(&self) -> Matrix3<f64> {
+        let base = self.r * rodrigues(&Vector3::new(self.psi, 0.0, 0.0));
+        match &self.root_turn {
+            Some(t) => base * t.transpose(),
+            None => base,
+        }
     }
 
     /// The hub's x3 axis turned by ψ about its x1, R_hub (0, −sin ψ, cos ψ), fixed components.
@@ -236,13 +255,12 @@ impl Model {
         (body, frames[e.body].r * body)
     }
 
-    /// The body vector of a rotation row: against the hub (the root rows) turned by −pitch about x3.
+    /// The body vector of a rotation row: against the hub (the root rows) turned by R_x3(−pitch) R_x2(−β).
     #[inline]
-    fn root_vector(&self, na: &Vector3<f64>, b: &Partner, pitch: f64) -> Vector3<f64> {
-        match b {
-            Partner::Body(..) => *na,
-            _ if pitch == 0.0 => *na,
-            _ => rodrigues(&Vector3::new(0.0, 0.0, -pitch)) * na,
+    fn root_vector(&self, na: &Vector3<f64>, b: &Partner, hub: &HubPose) -> Vector3<f64> {
+        match (b, &hub.root_turn) {
+            (Partner::Body(..), _) | (_, None) => *na,
+            (_, Some(t)) => t * na,
         }
     }
 
@@ -256,8 +274,8 @@ impl Model {
     }
 
     /// Value and gradient of constraint row `i` (Eqs. 16, 19) for frames, coordinates z and the hub's
-    /// prescribed pose. The pitch turns the root's body vectors of the rows against the hub by −pitch
-    /// about the body x3, so that the root is held at R_hub · R_x(ψ) · R_x3(pitch).
+    /// prescribed pose. Pitch and precone turn the root's body vectors of the rows against the hub by
+    /// R_x3(−pitch) R_x2(−β), so that the root is held at R_hub · R_x1(ψ) · R_x2(β) · R_x3(pitch).
     pub fn eval_row(&self, i: usize, frames: &[Frame], z: &[f64], hub: &HubPose) -> RowEval {
         self.eval_row_at(i, frames, &self.ends(z, frames), hub)
     }
@@ -293,7 +311,7 @@ impl Model {
                 RowEval { value: ra.column(*k).dot(&d), grads: [(Some(*a), unit(*k)), gb], forces: [unit(*k), gb.1] }
             }
             Row::RootOnHub { a, k, arm, spinning: true } => {
-                let at = hub.x + hub.spin_vector() * *arm;
+                let at = hub.x + hub.arm * *arm;
                 let value = frames[a.body].r.column(*k).dot(&(self.node_position(*a, ends) - at));
                 RowEval { value, grads: [(Some(*a), unit(*k)), (None, [0.0; 6])], forces: [unit(*k), [0.0; 6]] }
             }
@@ -317,7 +335,7 @@ impl Model {
                 // R ((J δφ) × n*), J the left Jacobian at φ (`rotvec`), so that Newton converges
                 // quadratically whatever the nodes' rotations (with J = I it contracted by about |φ|
                 // per iteration, 0.3 at the joints of a substructure bent by 0.3 rad).
-                let na = &self.root_vector(na, b, hub.pitch);
+                let na = &self.root_vector(na, b, hub);
                 let (na_star, va) = self.node_vector(*a, na, frames, ends);
                 let m = self.partner_vector(b, frames, ends, hub);
                 if !GRADS {
@@ -361,7 +379,7 @@ impl Model {
                 e3.cross(&frames[a.body].r.column(*k).into_owned()) * (-arm * lambda)
             }
             Row::Orientation { a, na, b } if !matches!(b, Partner::Body(..)) => {
-                let va = self.node_vector(*a, &self.root_vector(na, b, hub.pitch), frames, ends).1;
+                let va = self.node_vector(*a, &self.root_vector(na, b, hub), frames, ends).1;
                 va.cross(&self.partner_vector(b, frames, ends, hub)) * lambda
             }
             _ => Vector3::zeros(),

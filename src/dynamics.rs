@@ -38,6 +38,9 @@ pub struct Settings {
     pub hub_inertia: f64,
     /// Keep K̂'s factorization across steps of equal length (`REFACTOR_CONTRACTION`).
     pub reuse_factorization: bool,
+    /// Station loads are along the stations' deformed blade frames (follower loads), not fixed
+    /// components (`station`).
+    pub station_loads_follow: bool,
 }
 
 /// A force applied at a fixed material point of one body.
@@ -53,8 +56,11 @@ pub struct PointLoad {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepInputs {
     pub f_ext: Vector3<f64>,
-    /// Fixed-frame forces at the load stations (`System::stations`, same order; the rest unused).
+    /// Forces at the load stations (`System::stations`, same order; the rest unused), fixed
+    /// components or along the stations' blade frames (`Settings::station_loads_follow`).
     pub f_station: [[f64; 3]; crate::scene::config::MAX_STATIONS],
+    /// Moments at the load stations, in the components of `Settings::station_loads_follow`.
+    pub m_station: [[f64; 3]; crate::scene::config::MAX_STATIONS],
     pub root_torque: f64,
     /// Prescribed hub angular velocity about x̄1 at the end of the step, rad/s.
     pub hub_rate_end: f64,
@@ -84,6 +90,12 @@ pub struct State {
     pub psi_rate: f64,
     /// Prescribed pitch of the root about its x3 axis (input `pitch`), rad.
     pub pitch: f64,
+    /// Precone of the root about the coned x2 axis (`SceneConfig::precone`), rad; constant.
+    pub precone: f64,
+    /// The station loads (F, M) of the step that ended here, as given (`StepInputs`), one per
+    /// station: what the residual and K̂'s load stiffness read, so that K̂ is a function of the
+    /// state alone (`KSource`).
+    pub station_loads: Vec<[f64; 6]>,
     /// Prescribed hub centre, fixed components, m, and hub rotation vector, rad (inputs `hub.x*`, `hub.theta*`).
     pub hub_x: Vector3<f64>,
     pub hub_theta: Vector3<f64>,
@@ -149,6 +161,8 @@ impl State {
     pub fn assign_from(&mut self, o: &State) {
         let (mut frames, mut z, mut zd, mut zdd, mut acc, mut lam) = (std::mem::take(&mut self.frames), std::mem::take(&mut self.z), std::mem::take(&mut self.zd), std::mem::take(&mut self.zdd), std::mem::take(&mut self.acc), std::mem::take(&mut self.lam));
         let mut frame_times = std::mem::take(&mut self.frame_times);
+        let mut station_loads = std::mem::take(&mut self.station_loads);
+        station_loads.clone_from(&o.station_loads);
         let mut k_source = self.k_source.take();
         frames.clone_from(&o.frames);
         frame_times.clone_from(&o.frame_times);
@@ -162,7 +176,7 @@ impl State {
             (_, theirs) => k_source = theirs.clone(),
         }
         // Every other field is Copy (the compiler checks that here).
-        *self = State { frames, frame_times, z, zd, zdd, acc, lam, k_source, ..*o };
+        *self = State { frames, frame_times, z, zd, zdd, acc, lam, k_source, station_loads, ..*o };
     }
 
     /// Records this iterate as the source of K̂ for steps of length dt (no allocation once recorded).
@@ -199,6 +213,9 @@ impl State {
         v.extend_from_slice(&self.frame_times);
         v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
         v.extend(self.hub_x.iter().chain(self.hub_theta.iter()));
+        v.push(self.precone);
+        v.push(self.station_loads.len() as f64);
+        v.extend(self.station_loads.iter().flatten());
         match &self.k_source {
             Some(k) => {
                 v.extend([1.0, k.dt]);
@@ -217,7 +234,12 @@ impl State {
             Some(x) if x == 0.0 || x == n as f64 => x as usize,
             other => return Err(format!("state holds a pseudo-acceleration of length {other:?}; this model needs 0 or {n}")),
         };
-        let base = at_acc + 1 + na + frames + 22;
+        let at_stations = at_acc + 1 + na + frames + 23;
+        let ns = match v.get(at_stations).copied() {
+            Some(x) if x >= 0.0 && x <= crate::scene::config::MAX_STATIONS as f64 && x.fract() == 0.0 => x as usize,
+            other => return Err(format!("state holds {other:?} load stations; at most {} are possible", crate::scene::config::MAX_STATIONS)),
+        };
+        let base = at_stations + 1 + 6 * ns;
         let flag = v.get(base).copied();
         let want = base + if flag == Some(1.0) { 2 + base + 1 } else { 1 };
         if v.len() != want || v[1] != frames as f64 || v[2] != n as f64 || v[3] != nc as f64 || !matches!(flag, Some(0.0) | Some(1.0)) {
@@ -248,7 +270,9 @@ impl State {
         let _ = take(1);
         let acc = take(na);
         let frame_times = take(frames);
-        let s = take(22);
+        let s = take(23);
+        let _ = take(1);
+        let station_loads = take(6 * ns).chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect();
         Ok(State {
             t: v[0],
             frames: fr,
@@ -274,13 +298,15 @@ impl State {
             pitch: s[15],
             hub_x: Vector3::new(s[16], s[17], s[18]),
             hub_theta: Vector3::new(s[19], s[20], s[21]),
+            precone: s[22],
+            station_loads,
             k_source,
         })
     }
 
     /// The pose the root rows hold the blade to (hub centre and rotation, ψ, pitch).
     pub fn hub_pose(&self) -> HubPose {
-        HubPose::new(self.psi, self.pitch, self.hub_x, crate::frame::rodrigues(&self.hub_theta))
+        HubPose::new(self.psi, self.pitch, self.precone, self.hub_x, crate::frame::rodrigues(&self.hub_theta))
     }
 }
 
@@ -401,6 +427,29 @@ pub struct System {
     cscale: f64,
     /// The root node's rotation rows by coordinate of body 0, (j, ∂φ/∂z_j), when there is a hub inertia.
     hub_columns: Vec<(usize, Vector3<f64>)>,
+    /// Each station's observer by column, for its load stiffness in K̂ (`station`).
+    station_cols: Vec<StationColumns>,
+}
+
+/// A station's observer O gathered by column: every column any row reads, with its six entries, and
+/// the columns the rotation rows read, with their three; K̂'s load-stiffness block of the station is
+/// −Oᵀ (∂[f; Jᵀ m]/∂φ) O_φ on those columns.
+#[derive(Debug, Clone)]
+struct StationColumns {
+    all: Vec<(usize, [f64; 6])>,
+    rot: Vec<(usize, Vector3<f64>)>,
+}
+
+impl StationColumns {
+    fn new(o: &Observer) -> Self {
+        let mut cols: Vec<usize> = o.rows.iter().flatten().map(|e| e.0).collect();
+        cols.sort_unstable();
+        cols.dedup();
+        let entry = |r: usize, j: usize| o.rows[r].iter().filter(|e| e.0 == j).map(|e| e.1).sum::<f64>();
+        let all: Vec<(usize, [f64; 6])> = cols.iter().map(|&j| (j, std::array::from_fn(|r| entry(r, j)))).collect();
+        let rot = all.iter().filter(|(_, e)| e[3..].iter().any(|v| *v != 0.0)).map(|(j, e)| (*j, Vector3::new(e[3], e[4], e[5]))).collect();
+        StationColumns { all, rot }
+    }
 }
 
 impl System {
@@ -418,7 +467,8 @@ impl System {
         let (fe_work, fe_out, red_work) = (vec![0.0; 4 * nf], vec![0.0; 4 * nf], vec![0.0; nr]);
         let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns };
+        let station_cols = stations.iter().map(|st| StationColumns::new(&st.observer)).collect();
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols };
         let order = sys.pattern_order();
         sys.kkt = Some(Box::new(SparseKkt::new(n, &order).expect("the model's K̂ pattern")));
         sys
@@ -457,7 +507,66 @@ impl System {
                 order.push((off + i, off + j));
             }
         }
+        for (st, cols) in self.stations.iter().zip(&self.station_cols) {
+            let off = self.model.offsets[st.body];
+            for (i, _) in &cols.all {
+                for (j, _) in &cols.rot {
+                    order.push((off + i, off + j));
+                }
+            }
+        }
         order
+    }
+
+    /// The station loads of `inputs` into the state, as `State::station_loads` holds them.
+    pub fn set_station_loads(&self, s: &mut State, inputs: &StepInputs) {
+        s.station_loads.clear();
+        s.station_loads.extend((0..self.stations.len()).map(|i| {
+            let (f, m) = (inputs.f_station[i], inputs.m_station[i]);
+            [f[0], f[1], f[2], m[0], m[1], m[2]]
+        }));
+    }
+
+    /// Station i's rotation vector φ at a state and its loads (f, m) in frame components.
+    fn station_frame_loads(&self, i: usize, s: &State) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let st = &self.stations[i];
+        let phi = st.observer.rotation(self.model.body_slice(st.body, &s.z));
+        let l = &s.station_loads[i];
+        let (f, m) = crate::station::frame_loads(&s.frames[st.body].r, &phi, &Vector3::new(l[0], l[1], l[2]), &Vector3::new(l[3], l[4], l[5]), self.settings.station_loads_follow);
+        (phi, f, m)
+    }
+
+    /// The stations' fixed-frame forces and moments at a state, one per station.
+    pub fn station_fixed_loads<'a>(&'a self, s: &'a State) -> impl Iterator<Item = (Vector3<f64>, Vector3<f64>)> + 'a {
+        // Blade-frame loads: R exp(φ̃) F_b = R f.
+        (0..self.stations.len()).map(move |i| {
+            let (_, f, m) = self.station_frame_loads(i, s);
+            let r = &s.frames[self.stations[i].body].r;
+            (r * f, r * m)
+        })
+    }
+
+    /// K̂'s load-stiffness blocks of the stations, ak (−Oᵀ ∂[f; Jᵀ m]/∂φ O_φ), in `pattern_order`'s
+    /// order; the blocks of stations without a load that depends on φ are skipped.
+    fn add_station_stiffness(&self, s: &State, ak: f64, kkt: &mut SparseKkt) {
+        for (i, cols) in self.station_cols.iter().enumerate() {
+            let n = cols.all.len() * cols.rot.len();
+            let l = &s.station_loads[i];
+            let live = ak != 0.0 && (l[3..].iter().any(|v| *v != 0.0) || (self.settings.station_loads_follow && l[..3].iter().any(|v| *v != 0.0)));
+            if !live {
+                kkt.skip(n);
+                continue;
+            }
+            let (phi, f, m) = self.station_frame_loads(i, s);
+            let g = crate::station::load_stiffness(&phi, &f, &m, self.settings.station_loads_follow);
+            for (_, oi) in &cols.all {
+                // p = −ak (∂Q/∂φ)ᵀ O_i: the row's entries are p · O_φ,j.
+                let p = Vector3::from_fn(|c, _| -ak * (0..6).map(|r| g[c][r] * oi[r]).sum::<f64>());
+                for (_, oj) in &cols.rot {
+                    kkt.add(p.dot(oj));
+                }
+            }
+        }
     }
 
     /// The rigid hub on the hinge (`Settings::hub_inertia`). It turns with the root node about x̄1,
@@ -500,8 +609,10 @@ impl System {
         self.formed_at.extend_from_slice(frames);
     }
 
-    /// External generalized forces at time t (Eq. 55 load, F_ext, root torque), added into f.
-    fn add_external(&self, t: f64, frames: &[Frame], inputs: &StepInputs, f: &mut [f64]) {
+    /// External generalized forces at the state's time (Eq. 55 load, F_ext, station loads, root
+    /// torque), added into f.
+    fn add_external(&self, s: &State, inputs: &StepInputs, f: &mut [f64]) {
+        let (t, frames) = (s.t, &s.frames[..]);
         let lp = &self.load_point;
         let fr = &frames[lp.body];
         let (local, fixed) = match &self.pulse {
@@ -512,11 +623,14 @@ impl System {
         let off = self.model.offsets[lp.body];
         let n = self.model.bodies[lp.body].n;
         lp.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
-        for (st, fs) in self.stations.iter().zip(inputs.f_station.iter()) {
-            let fl = frames[st.body].r.transpose() * Vector3::from(*fs);
+        for (i, st) in self.stations.iter().enumerate() {
+            if s.station_loads[i].iter().all(|v| *v == 0.0) {
+                continue;
+            }
+            let (phi, fl, ml) = self.station_frame_loads(i, s);
             let off = self.model.offsets[st.body];
             let n = self.model.bodies[st.body].n;
-            st.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
+            st.observer.add_transpose(&crate::station::point_force(&phi, &fl, &ml), &mut f[off..off + n]);
         }
         if inputs.root_torque != 0.0 {
             let m = frames[0].r.transpose() * (crate::frame::rodrigues(&inputs.hub_theta_end) * Vector3::new(inputs.root_torque, 0.0, 0.0));
@@ -553,8 +667,12 @@ impl System {
         };
         let force = fr.r * local + fixed + inputs.f_ext;
         let mut p_ext = force.dot(&self.point_velocity(lp.body, &lp.observer, lp.s3, s));
-        for (st, fs) in self.stations.iter().zip(inputs.f_station.iter()) {
-            p_ext += Vector3::from(*fs).dot(&self.point_velocity(st.body, &st.observer, st.s3, s));
+        for (st, (f, m)) in self.stations.iter().zip(self.station_fixed_loads(s)) {
+            p_ext += f.dot(&self.point_velocity(st.body, &st.observer, st.s3, s));
+            if m != Vector3::zeros() {
+                let w = s.frames[st.body].point_rotation(&self.motion(st.body, &st.observer, st.s3, s)).1;
+                p_ext += m.dot(&w);
+            }
         }
         if inputs.root_torque != 0.0 {
             let b = &self.model.bodies[0];
@@ -630,7 +748,7 @@ impl System {
                 self.mats[k].for_each_k(|_, _, v| kkt.add(ak * v));
             }
         }
-        self.add_external(s.t, &s.frames, inputs, &mut r[..nd]);
+        self.add_external(s, inputs, &mut r[..nd]);
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
         let hub = s.hub_pose();
@@ -671,6 +789,9 @@ impl System {
             self.model.observer(end).add_transpose(g, &mut r[off..off + n]);
         }
         self.add_hub_inertia(s, am, ac, &mut r, assemble.then_some(&mut kkt));
+        if assemble {
+            self.add_station_stiffness(s, ak, &mut kkt);
+        }
         debug_assert!(!assemble || kkt.complete());
         self.rhs = r;
         self.kkt = Some(kkt);
@@ -712,6 +833,7 @@ impl System {
     /// their dephasing made tip x̄1(2 s) wander by ±3e-7 m between Δt = 2.5e-3 and 3e-5 s.)
     pub fn initialize(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
         let nd = self.model.n_dof();
+        self.set_station_loads(s, inputs);
         self.factored.invalidate();
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
         s.lam.iter_mut().for_each(|v| *v = 0.0);
@@ -1057,6 +1179,7 @@ impl System {
         let (a0, a1) = nm.coefficients(dt);
         let mut s = self.copy_of(s0);
         s.t = t_end;
+        self.set_station_loads(&mut s, inputs);
         for f in s.frames.iter_mut() {
             f.predict(dt);
         }

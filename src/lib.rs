@@ -21,6 +21,7 @@ pub mod newmark;
 pub mod profile;
 pub mod rotvec;
 pub mod scene;
+pub mod station;
 pub mod substructure;
 
 pub use error::SolverError;

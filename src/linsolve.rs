@@ -110,6 +110,12 @@ impl SparseKkt {
         self.cursor = 0;
     }
 
+    /// Leaves the next `n` entries as they are (zero after `begin`).
+    #[inline]
+    pub fn skip(&mut self, n: usize) {
+        self.cursor += n;
+    }
+
     /// Adds the next entry in assembly order.
     #[inline]
     pub fn add(&mut self, v: f64) {

@@ -15,7 +15,7 @@
 //! nodes' rotations relative to their frame's chord reached 0.1 rad (issue 18: a clamped beam
 //! under a large tip load, reduced and full models alike).
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// a(t) = (1 − cos t)/t², b(t) = (t − sin t)/t³, a'(t)/t and b'(t)/t, and c(t) of J⁻¹ (below), by
 /// their series for t < 0.1 (first terms left out below 1e-16 there) and in closed form above.
@@ -52,6 +52,23 @@ pub fn left_jacobian_solve(phi: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64>
     let [.., c] = coefficients(phi.norm_squared());
     let pv = phi.cross(v);
     v - pv * 0.5 + phi.cross(&pv) * c
+}
+
+/// J(φ) as a matrix, I + a φ̃ + b φ̃².
+pub fn left_jacobian(phi: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::from_columns(&[left_jacobian_mul(phi, &Vector3::x()), left_jacobian_mul(phi, &Vector3::y()), left_jacobian_mul(phi, &Vector3::z())])
+}
+
+/// ∂/∂φ (J(φ)ᵀ v) for a constant v: with Jᵀ v = v − a φ × v + b φ × (φ × v),
+///   a ṽ + (v × φ)(a'/t) φᵀ + b [(φ·v) I + φ vᵀ − 2 v φᵀ] + (φ (φ·v) − v t²)(b'/t) φᵀ.
+/// The generalized force of a moment m (frame components) on a rotation vector is Jᵀ m, since the
+/// node turns at J φ̇; this is its load stiffness (`station`).
+pub fn left_jacobian_transpose_derivative(phi: &Vector3<f64>, v: &Vector3<f64>) -> Matrix3<f64> {
+    let t2 = phi.norm_squared();
+    let [a, b, da, db, _] = coefficients(t2);
+    let pv = phi.dot(v);
+    let vt = Matrix3::new(0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0);
+    vt * a + v.cross(phi) * (phi.transpose() * da) + (Matrix3::identity() * pv + phi * v.transpose() - v * phi.transpose() * 2.0) * b + (phi * pv - v * t2) * (phi.transpose() * db)
 }
 
 /// J̇ φ̇ = (a'/t)(φ·φ̇) φ × φ̇ + (b'/t)(φ·φ̇) φ × (φ × φ̇) + b φ̇ × (φ × φ̇), the derivative of J along
@@ -119,6 +136,22 @@ mod tests {
             assert!((omd - num_d).norm() < 1e-8, "|φ| = {scale}: Ω̇ = {omd} against {num_d}");
             let (pd, pdd) = rotation_vector_rates(&phi, &om, &omd);
             assert!((pd - phid).norm() < 1e-14 && (pdd - phidd).norm() < 1e-13, "|φ| = {scale}: round trip {pd} {pdd}");
+        }
+    }
+
+    /// ∂(Jᵀ v)/∂φ against central differences (1e-8), on both sides of the series' switch.
+    #[test]
+    fn jacobian_transpose_derivative_against_differences() {
+        let v = Vector3::new(0.7, -1.2, 0.4);
+        for scale in [0.0, 1e-3, 0.05, 0.099, 0.101, 0.4, 1.5] {
+            let phi = Vector3::new(0.3, -0.8, 0.52).normalize() * scale;
+            let d = left_jacobian_transpose_derivative(&phi, &v);
+            let h = 1e-6;
+            for c in 0..3 {
+                let e = Vector3::ith(c, h);
+                let num = (left_jacobian(&(phi + e)).transpose() * v - left_jacobian(&(phi - e)).transpose() * v) / (2.0 * h);
+                assert!((d.column(c) - num).norm() < 1e-8, "|φ| = {scale}, column {c}: {} against {num}", d.column(c));
+            }
         }
     }
 

@@ -36,7 +36,7 @@ def test_station_forces_give_the_superposed_static_deflection(fmu_path):
 @pytest.mark.parametrize("text, why", [
     ("10, 50", "off the blade"),
     ("10 5", "strictly increasing"),
-    (" ".join(str(i) for i in range(1, 18)), "at most 16"),
+    (" ".join(str(i) for i in range(1, 34)), "at most 32"),
     ("10, ten", "not a number"),
 ])
 def test_bad_load_stations_are_rejected(fmu_path, text, why):

@@ -548,8 +548,8 @@ mod tests {
         assert_eq!(x, 0.08);
         assert_eq!(unsafe { fmi2GetReal(f.c, ptr::null(), 1, &mut x) }, ERROR);
         assert!(f.last().contains("vr is NULL"), "{}", f.last());
-        assert_eq!(unsafe { fmi2GetReal(f.c, &777, 1, &mut x) }, ERROR);
-        assert!(f.last().contains("unknown value reference 777"));
+        assert_eq!(unsafe { fmi2GetReal(f.c, &(crate::fmi2::VARIABLES.len() as u32 + 7), 1, &mut x) }, ERROR);
+        assert!(f.last().contains(&format!("unknown value reference {}", crate::fmi2::VARIABLES.len() + 7)));
         assert_eq!(fmi2CancelStep(f.c), ERROR);
         assert_eq!(fmi2Reset(f.c), OK);
         assert_eq!(fmi2EnterInitializationMode(f.c), OK);

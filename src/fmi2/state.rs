@@ -108,7 +108,8 @@ const MAGIC: &[u8; 8] = b"FLXBLDST";
 /// 2: the state vector carries the source of its K̂ factorization (`State::k_source`).
 /// 3: and generalized-α's pseudo-acceleration (`State::acc`, empty for Newmark).
 /// 4: and each frame's last update time (`State::frame_times`, for lazy frame updates).
-const VERSION: u32 = 4;
+/// 5: and the precone and the station loads of the last step (`State::precone`, `State::station_loads`).
+const VERSION: u32 = 5;
 
 /// FNV-1a, 64 bit: the checksum at the end of a serialized state.
 fn fnv1a_64(bytes: &[u8]) -> u64 {

@@ -4,7 +4,7 @@
 //! A parameter is bound to a field of [`Params`]: adding one is one line in the table (its start value is
 //! read from `SceneConfig::default()`, so the XML and the binary cannot disagree).
 
-use crate::scene::{Diagnostics, FrameOutput, Inputs, Integrator, Outputs, Reduction, RootJoint, Scene, SceneConfig};
+use crate::scene::{Diagnostics, FrameOutput, Inputs, Integrator, Outputs, Reduction, RootJoint, Scene, SceneConfig, StationLoadFrame, MAX_PRECONE};
 
 /// Every parameter value of an instance, as set through the FMI. All but `blade_file` live in the
 /// solver's own configuration (the blade path is resolved against the resources directory when the
@@ -265,6 +265,7 @@ pub struct UnitDef {
 
 pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
+    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
     UnitDef { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
     UnitDef { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
     UnitDef { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
@@ -324,11 +325,12 @@ const J: Option<&str> = Some("J");
 const RAD: Option<&str> = Some("rad");
 const RADS: Option<&str> = Some("rad/s");
 const RADS2: Option<&str> = Some("rad/s2");
+const MPS: Option<&str> = Some("m/s");
 const NONE: Option<&str> = None;
 
-/// Every FMU variable, in value-reference order (= ModelVariables order).
+/// The FMU variables before the coupling interface (`stations` has the rest), in value-reference order.
 #[rustfmt::skip]
-pub static VARIABLES: &[Variable] = &[
+const BASE: &[Variable] = &[
     // ---- parameters (fixed) ----
     var("blade_file", 0, NONE, Range::ANY, "Blade file(s). Empty: the built-in paper blade of Section 5. 'nrel5mw': the NREL 5-MW blade as BeamDyn describes it (shipped in resources/nrel5mw). Otherwise a path, or several joined by ';' (OpenFAST files of one blade), each absolute or relative to the FMU's resources directory, then to the current directory. Formats, detected by content: the flexblade CSV, an ElastoDyn blade file, a BeamDyn blade or primary file", string!(blade_file)),
     var("root_joint", 1, NONE, Range::closed(1.0, 3.0), "Root joint: 1 hinge about the fixed x1 axis (Section 5), 2 clamped, 3 hinge with prescribed rotor speed (input rotor_speed_in)", Binding::Integer { get: |p| p.cfg.root_joint as i64, set: |p, v| if let Ok(j) = RootJoint::from_code(v) { p.cfg.root_joint = j } }),
@@ -421,69 +423,95 @@ pub static VARIABLES: &[Variable] = &[
     // ---- the three-blade rotor (issue 6, section 3) ----
     var("blade.inertia_x1", 83, Some("kg.m2"), Range::ANY, "Rigid inertia of the blade about x1 in its current shape, hub radius included: the angular momentum of a rigid spin at 1 rad/s (a rotor master's interface Jacobian); no section rotary inertia across the blade (Bernoulli-Euler mass); plus hub_inertia", diagnostic!(d => d.inertia_x1)),
     // ---- loads from an aerodynamic code (issue 6): load stations ----
-    var("load_stations", 84, NONE, Range::ANY, "Radii of the load stations F_station[i], m from the blade root along the blade: at most 16 numbers, comma or space separated, strictly increasing, each on the blade. Empty: no stations (a nonzero F_station input is then an error)", string!(cfg.load_stations)),
-    var("F_station[1].x1", 85, N, Range::ANY, "Point force at load station 1 (radius 1 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[0][0])),
-    var("F_station[1].x2", 86, N, Range::ANY, "Point force at load station 1, fixed-frame x2 component", input!(f_station[0][1])),
-    var("F_station[1].x3", 87, N, Range::ANY, "Point force at load station 1, fixed-frame x3 component", input!(f_station[0][2])),
-    var("F_station[2].x1", 88, N, Range::ANY, "Point force at load station 2 (radius 2 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[1][0])),
-    var("F_station[2].x2", 89, N, Range::ANY, "Point force at load station 2, fixed-frame x2 component", input!(f_station[1][1])),
-    var("F_station[2].x3", 90, N, Range::ANY, "Point force at load station 2, fixed-frame x3 component", input!(f_station[1][2])),
-    var("F_station[3].x1", 91, N, Range::ANY, "Point force at load station 3 (radius 3 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[2][0])),
-    var("F_station[3].x2", 92, N, Range::ANY, "Point force at load station 3, fixed-frame x2 component", input!(f_station[2][1])),
-    var("F_station[3].x3", 93, N, Range::ANY, "Point force at load station 3, fixed-frame x3 component", input!(f_station[2][2])),
-    var("F_station[4].x1", 94, N, Range::ANY, "Point force at load station 4 (radius 4 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[3][0])),
-    var("F_station[4].x2", 95, N, Range::ANY, "Point force at load station 4, fixed-frame x2 component", input!(f_station[3][1])),
-    var("F_station[4].x3", 96, N, Range::ANY, "Point force at load station 4, fixed-frame x3 component", input!(f_station[3][2])),
-    var("F_station[5].x1", 97, N, Range::ANY, "Point force at load station 5 (radius 5 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[4][0])),
-    var("F_station[5].x2", 98, N, Range::ANY, "Point force at load station 5, fixed-frame x2 component", input!(f_station[4][1])),
-    var("F_station[5].x3", 99, N, Range::ANY, "Point force at load station 5, fixed-frame x3 component", input!(f_station[4][2])),
-    var("F_station[6].x1", 100, N, Range::ANY, "Point force at load station 6 (radius 6 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[5][0])),
-    var("F_station[6].x2", 101, N, Range::ANY, "Point force at load station 6, fixed-frame x2 component", input!(f_station[5][1])),
-    var("F_station[6].x3", 102, N, Range::ANY, "Point force at load station 6, fixed-frame x3 component", input!(f_station[5][2])),
-    var("F_station[7].x1", 103, N, Range::ANY, "Point force at load station 7 (radius 7 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[6][0])),
-    var("F_station[7].x2", 104, N, Range::ANY, "Point force at load station 7, fixed-frame x2 component", input!(f_station[6][1])),
-    var("F_station[7].x3", 105, N, Range::ANY, "Point force at load station 7, fixed-frame x3 component", input!(f_station[6][2])),
-    var("F_station[8].x1", 106, N, Range::ANY, "Point force at load station 8 (radius 8 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[7][0])),
-    var("F_station[8].x2", 107, N, Range::ANY, "Point force at load station 8, fixed-frame x2 component", input!(f_station[7][1])),
-    var("F_station[8].x3", 108, N, Range::ANY, "Point force at load station 8, fixed-frame x3 component", input!(f_station[7][2])),
-    var("F_station[9].x1", 109, N, Range::ANY, "Point force at load station 9 (radius 9 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[8][0])),
-    var("F_station[9].x2", 110, N, Range::ANY, "Point force at load station 9, fixed-frame x2 component", input!(f_station[8][1])),
-    var("F_station[9].x3", 111, N, Range::ANY, "Point force at load station 9, fixed-frame x3 component", input!(f_station[8][2])),
-    var("F_station[10].x1", 112, N, Range::ANY, "Point force at load station 10 (radius 10 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[9][0])),
-    var("F_station[10].x2", 113, N, Range::ANY, "Point force at load station 10, fixed-frame x2 component", input!(f_station[9][1])),
-    var("F_station[10].x3", 114, N, Range::ANY, "Point force at load station 10, fixed-frame x3 component", input!(f_station[9][2])),
-    var("F_station[11].x1", 115, N, Range::ANY, "Point force at load station 11 (radius 11 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[10][0])),
-    var("F_station[11].x2", 116, N, Range::ANY, "Point force at load station 11, fixed-frame x2 component", input!(f_station[10][1])),
-    var("F_station[11].x3", 117, N, Range::ANY, "Point force at load station 11, fixed-frame x3 component", input!(f_station[10][2])),
-    var("F_station[12].x1", 118, N, Range::ANY, "Point force at load station 12 (radius 12 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[11][0])),
-    var("F_station[12].x2", 119, N, Range::ANY, "Point force at load station 12, fixed-frame x2 component", input!(f_station[11][1])),
-    var("F_station[12].x3", 120, N, Range::ANY, "Point force at load station 12, fixed-frame x3 component", input!(f_station[11][2])),
-    var("F_station[13].x1", 121, N, Range::ANY, "Point force at load station 13 (radius 13 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[12][0])),
-    var("F_station[13].x2", 122, N, Range::ANY, "Point force at load station 13, fixed-frame x2 component", input!(f_station[12][1])),
-    var("F_station[13].x3", 123, N, Range::ANY, "Point force at load station 13, fixed-frame x3 component", input!(f_station[12][2])),
-    var("F_station[14].x1", 124, N, Range::ANY, "Point force at load station 14 (radius 14 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[13][0])),
-    var("F_station[14].x2", 125, N, Range::ANY, "Point force at load station 14, fixed-frame x2 component", input!(f_station[13][1])),
-    var("F_station[14].x3", 126, N, Range::ANY, "Point force at load station 14, fixed-frame x3 component", input!(f_station[13][2])),
-    var("F_station[15].x1", 127, N, Range::ANY, "Point force at load station 15 (radius 15 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[14][0])),
-    var("F_station[15].x2", 128, N, Range::ANY, "Point force at load station 15, fixed-frame x2 component", input!(f_station[14][1])),
-    var("F_station[15].x3", 129, N, Range::ANY, "Point force at load station 15, fixed-frame x3 component", input!(f_station[14][2])),
-    var("F_station[16].x1", 130, N, Range::ANY, "Point force at load station 16 (radius 16 of load_stations), fixed-frame x1 component; held over the communication step; nonzero at an unused station is an error", input!(f_station[15][0])),
-    var("F_station[16].x2", 131, N, Range::ANY, "Point force at load station 16, fixed-frame x2 component", input!(f_station[15][1])),
-    var("F_station[16].x3", 132, N, Range::ANY, "Point force at load station 16, fixed-frame x3 component", input!(f_station[15][2])),
-    var("pitch", 133, RAD, Range::ANY, "Pitch of the blade about its own axis (the root x3) at the root joint: the root is held at R_hub * R_x3(pitch). Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial pitch", input!(pitch)),
+    var("load_stations", 84, NONE, Range::ANY, "Radii of the load stations, m from the blade root along the blade: at most 32 numbers, comma or space separated, strictly increasing, each on the blade. Station i takes the inputs F_station[i] and M_station[i] and reports its motion in station[i].*. Empty: no stations (a nonzero F_station or M_station input is then an error)", string!(cfg.load_stations)),
+    var("F_station[1].x1", 85, N, Range::ANY, "Point force at load station 1 (radius 1 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[0][0])),
+    var("F_station[1].x2", 86, N, Range::ANY, "Point force at load station 1, x2 component", input!(f_station[0][1])),
+    var("F_station[1].x3", 87, N, Range::ANY, "Point force at load station 1, x3 component", input!(f_station[0][2])),
+    var("F_station[2].x1", 88, N, Range::ANY, "Point force at load station 2 (radius 2 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[1][0])),
+    var("F_station[2].x2", 89, N, Range::ANY, "Point force at load station 2, x2 component", input!(f_station[1][1])),
+    var("F_station[2].x3", 90, N, Range::ANY, "Point force at load station 2, x3 component", input!(f_station[1][2])),
+    var("F_station[3].x1", 91, N, Range::ANY, "Point force at load station 3 (radius 3 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[2][0])),
+    var("F_station[3].x2", 92, N, Range::ANY, "Point force at load station 3, x2 component", input!(f_station[2][1])),
+    var("F_station[3].x3", 93, N, Range::ANY, "Point force at load station 3, x3 component", input!(f_station[2][2])),
+    var("F_station[4].x1", 94, N, Range::ANY, "Point force at load station 4 (radius 4 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[3][0])),
+    var("F_station[4].x2", 95, N, Range::ANY, "Point force at load station 4, x2 component", input!(f_station[3][1])),
+    var("F_station[4].x3", 96, N, Range::ANY, "Point force at load station 4, x3 component", input!(f_station[3][2])),
+    var("F_station[5].x1", 97, N, Range::ANY, "Point force at load station 5 (radius 5 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[4][0])),
+    var("F_station[5].x2", 98, N, Range::ANY, "Point force at load station 5, x2 component", input!(f_station[4][1])),
+    var("F_station[5].x3", 99, N, Range::ANY, "Point force at load station 5, x3 component", input!(f_station[4][2])),
+    var("F_station[6].x1", 100, N, Range::ANY, "Point force at load station 6 (radius 6 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[5][0])),
+    var("F_station[6].x2", 101, N, Range::ANY, "Point force at load station 6, x2 component", input!(f_station[5][1])),
+    var("F_station[6].x3", 102, N, Range::ANY, "Point force at load station 6, x3 component", input!(f_station[5][2])),
+    var("F_station[7].x1", 103, N, Range::ANY, "Point force at load station 7 (radius 7 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[6][0])),
+    var("F_station[7].x2", 104, N, Range::ANY, "Point force at load station 7, x2 component", input!(f_station[6][1])),
+    var("F_station[7].x3", 105, N, Range::ANY, "Point force at load station 7, x3 component", input!(f_station[6][2])),
+    var("F_station[8].x1", 106, N, Range::ANY, "Point force at load station 8 (radius 8 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[7][0])),
+    var("F_station[8].x2", 107, N, Range::ANY, "Point force at load station 8, x2 component", input!(f_station[7][1])),
+    var("F_station[8].x3", 108, N, Range::ANY, "Point force at load station 8, x3 component", input!(f_station[7][2])),
+    var("F_station[9].x1", 109, N, Range::ANY, "Point force at load station 9 (radius 9 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[8][0])),
+    var("F_station[9].x2", 110, N, Range::ANY, "Point force at load station 9, x2 component", input!(f_station[8][1])),
+    var("F_station[9].x3", 111, N, Range::ANY, "Point force at load station 9, x3 component", input!(f_station[8][2])),
+    var("F_station[10].x1", 112, N, Range::ANY, "Point force at load station 10 (radius 10 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[9][0])),
+    var("F_station[10].x2", 113, N, Range::ANY, "Point force at load station 10, x2 component", input!(f_station[9][1])),
+    var("F_station[10].x3", 114, N, Range::ANY, "Point force at load station 10, x3 component", input!(f_station[9][2])),
+    var("F_station[11].x1", 115, N, Range::ANY, "Point force at load station 11 (radius 11 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[10][0])),
+    var("F_station[11].x2", 116, N, Range::ANY, "Point force at load station 11, x2 component", input!(f_station[10][1])),
+    var("F_station[11].x3", 117, N, Range::ANY, "Point force at load station 11, x3 component", input!(f_station[10][2])),
+    var("F_station[12].x1", 118, N, Range::ANY, "Point force at load station 12 (radius 12 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[11][0])),
+    var("F_station[12].x2", 119, N, Range::ANY, "Point force at load station 12, x2 component", input!(f_station[11][1])),
+    var("F_station[12].x3", 120, N, Range::ANY, "Point force at load station 12, x3 component", input!(f_station[11][2])),
+    var("F_station[13].x1", 121, N, Range::ANY, "Point force at load station 13 (radius 13 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[12][0])),
+    var("F_station[13].x2", 122, N, Range::ANY, "Point force at load station 13, x2 component", input!(f_station[12][1])),
+    var("F_station[13].x3", 123, N, Range::ANY, "Point force at load station 13, x3 component", input!(f_station[12][2])),
+    var("F_station[14].x1", 124, N, Range::ANY, "Point force at load station 14 (radius 14 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[13][0])),
+    var("F_station[14].x2", 125, N, Range::ANY, "Point force at load station 14, x2 component", input!(f_station[13][1])),
+    var("F_station[14].x3", 126, N, Range::ANY, "Point force at load station 14, x3 component", input!(f_station[13][2])),
+    var("F_station[15].x1", 127, N, Range::ANY, "Point force at load station 15 (radius 15 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[14][0])),
+    var("F_station[15].x2", 128, N, Range::ANY, "Point force at load station 15, x2 component", input!(f_station[14][1])),
+    var("F_station[15].x3", 129, N, Range::ANY, "Point force at load station 15, x3 component", input!(f_station[14][2])),
+    var("F_station[16].x1", 130, N, Range::ANY, "Point force at load station 16 (radius 16 of load_stations), x1 component (fixed frame, or the station's blade frame with station_load_frame = 1); held over the communication step; nonzero at an unused station is an error", input!(f_station[15][0])),
+    var("F_station[16].x2", 131, N, Range::ANY, "Point force at load station 16, x2 component", input!(f_station[15][1])),
+    var("F_station[16].x3", 132, N, Range::ANY, "Point force at load station 16, x3 component", input!(f_station[15][2])),
+    var("pitch", 133, RAD, Range::ANY, "Pitch of the blade about its own axis (the root x3) at the root joint: the root is held at R_hub * R_x1(psi) * R_x2(precone) * R_x3(pitch). Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial pitch", input!(pitch)),
     // ---- a hub inertia on the hinge (issue 6, section 3) ----
     var("hub_inertia", 134, Some("kg.m2"), Range::at_least(0.0), "Inertia of a rigid hub about x1 that turns with the blade root on the hinge (root_joint = 1 only; an error with the clamped or driven root, whose hub motion is prescribed); included in energy.kinetic, rotor.angular_momentum and blade.inertia_x1", real!(cfg.hub_inertia)),
     // ---- prescribed hub motion from a tower or nacelle model (issue 6, section 2) ----
     var("hub.x1", 135, M, Range::ANY, "Prescribed hub centre (the hinge point), fixed-frame x1 component: the root rows hold the blade to it. Linearly interpolated over the communication step from its previous value; the value set before the first step is the initial position (the blade starts there, undeformed)", input!(hub_x[0])),
     var("hub.x2", 136, M, Range::ANY, "Prescribed hub centre, fixed-frame x2 component", input!(hub_x[1])),
     var("hub.x3", 137, M, Range::ANY, "Prescribed hub centre, fixed-frame x3 component", input!(hub_x[2])),
-    var("hub.theta1", 138, RAD, Range::ANY, "Prescribed hub rotation vector, fixed-frame component 1: R_hub = exp(theta~) turns the hub (its x1 is the rotor axis) before the azimuth and pitch, so the root is held at R_hub * R_x1(psi) * R_x3(pitch). Interpolated like hub.x1; rotor.speed, rotor.azimuth, rotor.angular_momentum, blade.inertia_x1 and root_torque refer to the turned axis. Not with hub_inertia > 0", input!(hub_theta[0])),
+    var("hub.theta1", 138, RAD, Range::ANY, "Prescribed hub rotation vector, fixed-frame component 1: R_hub = exp(theta~) turns the hub (its x1 is the rotor axis) before the azimuth and pitch, so the root is held at R_hub * R_x1(psi) * R_x2(precone) * R_x3(pitch). Interpolated like hub.x1; rotor.speed, rotor.azimuth, rotor.angular_momentum, blade.inertia_x1 and root_torque refer to the turned axis. Not with hub_inertia > 0", input!(hub_theta[0])),
     var("hub.theta2", 139, RAD, Range::ANY, "Prescribed hub rotation vector, fixed-frame component 2", input!(hub_theta[1])),
     var("hub.theta3", 140, RAD, Range::ANY, "Prescribed hub rotation vector, fixed-frame component 3", input!(hub_theta[2])),
     // ---- generalized-alpha (issue 18) ----
     var("integrator", 141, NONE, Range::closed(0.0, 1.0), "Time integrator: 0 the paper's Newmark with numerical damping alpha (Eq. 39); 1 generalized-alpha (Chung & Hulbert 1993, in Arnold & Bruls' 2007 form for constrained systems) with rho_inf: second order, with the multipliers (root loads) converging at second order too for rho_inf < 1", Binding::Integer { get: |p| p.cfg.integrator as i64, set: |p, v| if let Ok(i) = Integrator::from_code(v) { p.cfg.integrator = i } }),
     var("rho_inf", 142, NONE, Range::closed(0.0, 1.0), "Spectral radius of generalized-alpha at infinite frequency (integrator = 1): 1 is the trapezoidal rule (Newmark with alpha = 0), 0 damps the highest frequencies out in one step; (1 - alpha)/(1 + alpha) damps them as Newmark with alpha does (0.852 for alpha = 0.08). Unused with integrator = 0", real!(cfg.rho_inf)),
 ];
+
+mod stations;
+
+/// The tables joined into one array (const: the table is data, not built at run time).
+const fn join<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
+    let mut out = [parts[0][0]; N];
+    let (mut k, mut p) = (0, 0);
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            out[k] = parts[p][i];
+            k += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(k == N, "the joined tables' length");
+    out
+}
+
+const PARTS: &[&[Variable]] = &[BASE, &stations::PARAMS, &stations::FORCES, &stations::MOMENT_INPUTS, &stations::MOTION_OUTPUTS];
+const COUNT: usize = BASE.len() + stations::PARAMS.len() + stations::FORCES.len() + stations::MOMENT_INPUTS.len() + stations::MOTION_OUTPUTS.len();
+const ALL: [Variable; COUNT] = join::<COUNT>(PARTS);
+
+/// Every FMU variable, in value-reference order (= ModelVariables order).
+pub static VARIABLES: &[Variable] = &ALL;
 
 /// Canonical text of the interface (names, value references, types, causality, variability, initial,
 /// starts, units, ranges); its hash is the GUID.

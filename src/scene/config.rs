@@ -25,6 +25,29 @@ impl RootJoint {
     }
 }
 
+/// The components `F_station` and `M_station` are given in (`station_load_frame`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StationLoadFrame {
+    /// Fixed-frame components (dead loads; what AeroDyn's load mesh gives).
+    Fixed = 0,
+    /// Components along the station's deformed blade frame (the root frame turned by the elastic
+    /// rotation at the station): follower loads, as a blade-element code gives them.
+    Blade = 1,
+}
+
+impl StationLoadFrame {
+    pub fn from_code(code: i64) -> Result<Self, SolverError> {
+        match code {
+            0 => Ok(StationLoadFrame::Fixed),
+            1 => Ok(StationLoadFrame::Blade),
+            _ => Err(SolverError::param("station_load_frame", format!("{code} is not one of 0 (fixed-frame components), 1 (the station's blade frame)"))),
+        }
+    }
+}
+
+/// Largest |`precone`|, rad (20°; the NREL 5-MW rotor has 2.5°).
+pub const MAX_PRECONE: f64 = 0.35;
+
 /// The smallest Δt at which a reduced model takes lazy frame updates (`frame_update_tol` > 0): below
 /// it the free vibration's energy drifts by more than 1e-4 in 2 s (`tests/solver/energy.rs`).
 pub const LAZY_REDUCED_MIN_DT: f64 = 2e-3;
@@ -132,6 +155,12 @@ pub struct SceneConfig {
     /// `MAX_STATIONS` numbers, comma or space separated, strictly increasing, each on the blade (checked
     /// when the scene is built). Empty: no stations. (default: empty)
     pub load_stations: String,
+    /// What `F_station` and `M_station` components are along. (default: fixed frame)
+    pub station_load_frame: StationLoadFrame,
+    /// Precone β, rad, |β| ≤ `MAX_PRECONE`: the root frame is R_hub · R_x1(ψ) · R_x2(β) · R_x3(pitch),
+    /// so that β > 0 tilts the blade towards +x̄1 (downwind); `hub_radius` is measured along the
+    /// coned blade axis. (default: 0)
+    pub precone: f64,
     /// Update the moving frames (Eqs. 41-54). (default: true)
     pub update_frames: bool,
     /// Update a frame only when |u_A| or |u_B| exceeds this, m; 0 updates every step. (default: 0)
@@ -207,6 +236,8 @@ impl Default for SceneConfig {
             load: SceneLoad::default(),
             load_radius: 29.12,
             load_stations: String::new(),
+            station_load_frame: StationLoadFrame::Fixed,
+            precone: 0.0,
             update_frames: true,
             frame_update_tol: 0.0,
             geometric_stiffness: true,
@@ -292,6 +323,10 @@ impl SceneConfig {
         }
         finite("load_radius", self.load_radius)?;
         self.station_radii()?;
+        finite("precone", self.precone)?;
+        if self.precone.abs() > MAX_PRECONE {
+            return Err(SolverError::param("precone", format!("{} rad is outside [-{MAX_PRECONE}, {MAX_PRECONE}] rad", self.precone)));
+        }
         finite("frame_update_tol", self.frame_update_tol)?;
         if self.frame_update_tol < 0.0 {
             return Err(SolverError::param("frame_update_tol", format!("{} must be >= 0 m", self.frame_update_tol)));
@@ -458,16 +493,20 @@ impl SceneConfig {
 
 /// Most load stations (`load_stations`, `Inputs::f_station`); FMI variables are static, so the FMU
 /// declares this many station inputs.
-pub const MAX_STATIONS: usize = 16;
+pub const MAX_STATIONS: usize = 32;
 
 /// Inputs held over a communication step (rotor speed is interpolated, see `Scene::advance`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Inputs {
     /// Fixed-frame point force at `load_radius`, N, added to the scene load.
     pub f_ext: [f64; 3],
-    /// Fixed-frame point forces at the `load_stations` radii, N (index i = station i + 1); a nonzero
-    /// force at an index beyond the stations given is an error at the step.
+    /// Point forces at the `load_stations` radii, N (index i = station i + 1), in the components
+    /// `station_load_frame` names; a nonzero force at an index beyond the stations given is an error
+    /// at the step.
     pub f_station: [[f64; 3]; MAX_STATIONS],
+    /// Point moments at the `load_stations` radii, N m, in the components `station_load_frame` names
+    /// (like `f_station`).
+    pub m_station: [[f64; 3]; MAX_STATIONS],
     /// Torque on the blade root about +x̄1, N m (a generator torque is negative).
     pub root_torque: f64,
     /// Prescribed rotor speed, rad/s (root joint 3 only).

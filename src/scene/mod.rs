@@ -4,8 +4,8 @@ pub mod config;
 pub mod outputs;
 mod speed_range;
 
-pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad, LAZY_REDUCED_MIN_DT};
-pub use outputs::{Diagnostics, FrameOutput, Outputs};
+pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad, StationLoadFrame, LAZY_REDUCED_MIN_DT, MAX_PRECONE, MAX_STATIONS};
+pub use outputs::{Diagnostics, FrameOutput, Outputs, StationOutput};
 
 use crate::assembly::{End, Model, Partner, Row};
 use crate::beam::BladeTable;
@@ -230,17 +230,20 @@ impl Scene {
             force_scale: mass * 1e-3,
             hub_inertia: cfg.hub_inertia,
             reuse_factorization: cfg.reuse_factorization,
+            station_loads_follow: cfg.station_load_frame == StationLoadFrame::Blade,
         };
 
-        // Initial frames: rigidly rotated by azimuth0 and spinning at rotor_speed0 about x̄1.
-        let r = rodrigues(&Vector3::new(cfg.azimuth0, 0.0, 0.0));
+        // Initial frames: rigidly rotated by azimuth0 about x̄1 and coned by the precone about the
+        // turned x2, spinning at rotor_speed0 about x̄1.
+        let r = rodrigues(&Vector3::new(cfg.azimuth0, 0.0, 0.0)) * rodrigues(&Vector3::new(0.0, cfg.precone, 0.0));
         let w = Vector3::new(cfg.rotor_speed0, 0.0, 0.0);
         let frames: Vec<Frame> = model
             .bodies
             .iter()
             .map(|b| {
                 let xc = r * Vector3::new(0.0, 0.0, hub + b.root_radius);
-                Frame { xc, vc: w.cross(&xc), ac: w.cross(&w.cross(&xc)), r, omega: w, alpha: Vector3::zeros() }
+                // ω is in moving components: Ω ē1 seen from the coned frame.
+                Frame { xc, vc: w.cross(&xc), ac: w.cross(&w.cross(&xc)), r, omega: r.transpose() * w, alpha: Vector3::zeros() }
             })
             .collect();
         let (n, nc) = (model.n_dof(), model.n_constraints());
@@ -268,6 +271,8 @@ impl Scene {
             root_torque: 0.0,
             k_source: None,
             pitch: 0.0,
+            precone: cfg.precone,
+            station_loads: vec![[0.0; 6]; station_radii.len()],
             hub_x: Vector3::zeros(),
             hub_theta: Vector3::zeros(),
         };
@@ -358,7 +363,8 @@ impl Scene {
             .map_err(|e| SolverError::param("modal analysis", e))
     }
 
-    /// Every input finite; no force at a station index beyond `load_stations` (it would act nowhere).
+    /// Every input finite; no force or moment at a station index beyond `load_stations` (it would act
+    /// nowhere).
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), SolverError> {
         // The values alone, their names looked up only for the one that fails (building the twelve
         // named pairs cost 1 k instructions a step).
@@ -374,14 +380,16 @@ impl Scene {
             }
         }
         let used = self.sys.stations.len();
-        for (i, f) in inputs.f_station.iter().enumerate() {
-            for (c, v) in f.iter().enumerate() {
-                let name = || format!("F_station[{}].x{}", i + 1, c + 1);
-                if !v.is_finite() {
-                    return Err(SolverError::param(&name(), format!("input {v} is not finite")));
-                }
-                if i >= used && *v != 0.0 {
-                    return Err(SolverError::param(&name(), format!("input {v} N at station {} but load_stations gives {used} station(s)", i + 1)));
+        for (what, unit, loads) in [("F_station", "N", &inputs.f_station), ("M_station", "N m", &inputs.m_station)] {
+            for (i, f) in loads.iter().enumerate() {
+                for (c, v) in f.iter().enumerate() {
+                    let name = || format!("{what}[{}].x{}", i + 1, c + 1);
+                    if !v.is_finite() {
+                        return Err(SolverError::param(&name(), format!("input {v} is not finite")));
+                    }
+                    if i >= used && *v != 0.0 {
+                        return Err(SolverError::param(&name(), format!("input {v} {unit} at station {} but load_stations gives {used} station(s)", i + 1)));
+                    }
                 }
             }
         }
@@ -428,7 +436,7 @@ impl Scene {
             self.state.hub_x = x1;
             self.state.hub_theta = t1;
         }
-        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate, pitch_end: inputs.pitch, hub_x_end: x1, hub_theta_end: t1 };
+        let si = StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, m_station: inputs.m_station, root_torque: inputs.root_torque, hub_rate_end: self.state.psi_rate, pitch_end: inputs.pitch, hub_x_end: x1, hub_theta_end: t1 };
         self.state.f_ext = si.f_ext;
         self.state.root_torque = si.root_torque;
         self.sys.initialize(&mut self.state, &si)
@@ -502,7 +510,7 @@ impl Scene {
                 t0 + h * (k + 1) as f64 / n as f64
             };
             let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
-            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t), hub_x_end: hx0 + (hx1 - hx0) * frac(t), hub_theta_end: ht0 + (ht1 - ht0) * frac(t) };
+            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, m_station: inputs.m_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t), hub_x_end: hx0 + (hx1 - hx0) * frac(t), hub_theta_end: ht0 + (ht1 - ht0) * frac(t) };
             let next = match Self::substep(&mut self.sys, &mut self.messages, cur.as_ref().unwrap_or(&self.state), t_end, &si, 0) {
                 Ok(n) => n,
                 Err(SolverError::Step { time, reason }) => {
@@ -579,7 +587,9 @@ impl Scene {
     }
 
     fn update_azimuth(&self, s: &mut State) {
-        let q = s.hub_pose().r.transpose() * self.root_triad(s);
+        // R_hubᵀ R* R_x3(−pitch) R_x2(−β) is R_x1(ψ) for a rigid root.
+        let unturn = rodrigues(&Vector3::new(0.0, 0.0, -s.pitch)) * rodrigues(&Vector3::new(0.0, -s.precone, 0.0));
+        let q = s.hub_pose().r.transpose() * self.root_triad(s) * unturn;
         let e2 = q.column(1);
         let a = e2[2].atan2(e2[1]);
         let prev = s.azimuth;
@@ -656,7 +666,23 @@ impl Scene {
             frame_gap: s.gap,
             load_point: lp.into(),
             load_force: lf.into(),
+            stations: self.station_outputs(),
         }
+    }
+
+    /// The motion of every load station (`StationOutput`).
+    pub fn station_outputs(&self) -> Vec<StationOutput> {
+        let s = &self.state;
+        self.sys
+            .stations
+            .iter()
+            .map(|st| {
+                let m = self.sys.motion(st.body, &st.observer, st.s3, s);
+                let (x, v, _) = s.frames[st.body].point_kinematics(&m);
+                let (q, w, _) = s.frames[st.body].point_rotation(&m);
+                StationOutput { x: x.into(), v: v.into(), dcm: std::array::from_fn(|k| q.column(k).into()), omega: w.into() }
+            })
+            .collect()
     }
 
     /// The outputs from the mass integrals (`Substructure::moments`): kinetic and strain energy,

@@ -11,6 +11,23 @@ pub struct FrameOutput {
     pub alpha: [f64; 3],
 }
 
+/// Motion of one load station (`load_stations`), fixed-frame components: what an aerodynamic code
+/// needs for the inflow (OpenFAST's motion mesh). Position and velocity come from the same shape
+/// functions that distribute the station's loads to the nodes, so the loads do work on exactly this
+/// motion.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StationOutput {
+    /// Position of the station on the deformed blade axis, m.
+    pub x: [f64; 3],
+    /// Its velocity, m/s.
+    pub v: [f64; 3],
+    /// Orientation of the station's blade frame (the root frame turned by the elastic rotation there;
+    /// no structural pretwist) as a direction-cosine matrix: row k is the frame's axis k, dcm = Rᵀ.
+    pub dcm: [[f64; 3]; 3],
+    /// Angular velocity of the blade frame, rad/s.
+    pub omega: [f64; 3],
+}
+
 /// Outputs of a scene at its current time.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Outputs {
@@ -63,6 +80,8 @@ pub struct Outputs {
     pub load_point: [f64; 3],
     /// Total point force there (Eq. 55 load plus `F_ext`), fixed frame, N.
     pub load_force: [f64; 3],
+    /// Every load station, inner to outer.
+    pub stations: Vec<StationOutput>,
 }
 
 /// The outputs formed from the mass integrals of the state (`Scene::diagnostics`), which most of an

@@ -50,13 +50,13 @@ fn station_forces_reach_the_superposed_static_deflection() {
 #[test]
 fn bad_load_stations_name_the_parameter() {
     let length = Scene::new(&clamped()).unwrap().blade().length();
-    let many = (1..=17).map(|i| format!("{}", i as f64)).collect::<Vec<_>>().join(" ");
+    let many = (1..=33).map(|i| format!("{}", i as f64)).collect::<Vec<_>>().join(" ");
     for (text, why) in [
         (format!("10, {}", length + 1.0), "off the blade"),
         ("-1".to_string(), "off the blade"),
         ("10 5".to_string(), "strictly increasing"),
         ("10 10".to_string(), "strictly increasing"),
-        (many, "at most 16"),
+        (many, "at most 32"),
         ("10, ten".to_string(), "not a number"),
     ] {
         let e = Scene::new(&SceneConfig { load_stations: text.clone(), ..clamped() }).unwrap_err().to_string();

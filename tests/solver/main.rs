@@ -7,6 +7,7 @@ mod cantilever;
 mod cms;
 mod cms_auto;
 mod constraint_rows;
+mod coupling;
 mod energy;
 mod factor_reuse;
 mod fixed_free_rank;

@@ -185,7 +185,7 @@ fn modal_analysis_matches_the_rotating_beam() {
 /// Frequencies (rad/s) of the damped sinusoids in samples y_k taken every `h` seconds: a least-squares
 /// linear prediction of order 2p with a constant, y_k = Σ a_j y_{k−j} + c (Prony's method), whose
 /// characteristic roots z = exp((−ζ ω ± i ω_d) h) give ω_d = |arg z| / h.
-fn prony_frequencies(y: &[f64], h: f64, p: usize) -> Vec<f64> {
+pub(crate) fn prony_frequencies(y: &[f64], h: f64, p: usize) -> Vec<f64> {
     let n = 2 * p;
     let rows = y.len() - n;
     let a = nalgebra::DMatrix::from_fn(rows, n + 1, |r, c| if c < n { y[r + n - 1 - c] } else { 1.0 });

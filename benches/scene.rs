@@ -13,18 +13,45 @@ use std::time::Instant;
 enum Reads {
     LoadsAndMotion,
     Everything,
+    /// An aerodynamic code's coupling (issue 19): 19 stations whose motion is read and whose forces and
+    /// moments are set in the blade frame every step (`station_load_frame` = 1), as a toy aerodynamic
+    /// load: a flapwise force with a damping term on the station's velocity, an edgewise force and a
+    /// pitching moment.
+    Coupled,
+}
+
+/// The 19 stations of the coupled case, spread over the paper blade as AeroDyn's NREL 5-MW nodes are
+/// over theirs (root to tip).
+fn coupled(cfg: SceneConfig) -> SceneConfig {
+    let radii: Vec<String> = (0..19).map(|i| format!("{}", 2.0 + 42.8 * i as f64 / 18.0)).collect();
+    SceneConfig { load_stations: radii.join(","), station_load_frame: flexblade::scene::StationLoadFrame::Blade, ..cfg }
 }
 
 fn run(cfg: &SceneConfig, reads: Reads) -> Result<f64, String> {
     let mut s = Scene::new(cfg).map_err(|e| e.to_string())?;
     let steps = (30.0 / cfg.dt).round() as usize;
     let t = Instant::now();
+    let mut inputs = Inputs::default();
     for _ in 0..steps {
-        s.advance(cfg.dt, &Inputs::default()).map_err(|e| e.to_string())?;
+        s.advance(cfg.dt, &inputs).map_err(|e| e.to_string())?;
         match reads {
-            Reads::LoadsAndMotion => std::hint::black_box(s.loads_and_motion()),
-            Reads::Everything => std::hint::black_box(s.outputs()),
-        };
+            Reads::LoadsAndMotion => {
+                std::hint::black_box(s.loads_and_motion());
+            }
+            Reads::Everything => {
+                std::hint::black_box(s.outputs());
+            }
+            Reads::Coupled => {
+                std::hint::black_box(s.loads_and_motion());
+                for (i, st) in s.station_outputs().iter().enumerate() {
+                    // The velocity along the station's own x1 (row 1 of its dcm).
+                    let vn: f64 = (0..3).map(|c| st.dcm[0][c] * st.v[c]).sum();
+                    let r = i as f64 / 18.0;
+                    inputs.f_station[i] = [2000.0 * r - 50.0 * vn, -300.0 * r, 0.0];
+                    inputs.m_station[i] = [0.0, 0.0, -100.0 * r];
+                }
+            }
+        }
     }
     Ok(t.elapsed().as_secs_f64())
 }
@@ -52,6 +79,8 @@ fn main() {
         ("fixed-fixed 3+12, refactorized every step".into(), SceneConfig { reuse_factorization: false, ..SceneConfig::default() }, lm),
         ("full FE, every output read (energies too)".into(), full.clone(), Reads::Everything),
         ("fixed-fixed 3+12, every output read (energies too)".into(), SceneConfig::default(), Reads::Everything),
+        ("fixed-fixed 3+12, 19 stations coupled (blade-frame loads)".into(), coupled(SceneConfig::default()), Reads::Coupled),
+        ("full FE, 19 stations coupled (blade-frame loads)".into(), coupled(full.clone()), Reads::Coupled),
     ];
     // Round by round, every case once per round: a slow spell of the machine then falls on every case
     // alike instead of on the one running (this VM's speed drifts by tens of percent over minutes).

@@ -188,6 +188,8 @@ OUT_OF_RANGE = [
     ("rotor_speed0", float("nan")), ("azimuth0", float("-inf")), ("hub_radius", -1.0), ("blade_length", -0.5),
     ("tolerance", 0.0), ("tolerance", 1.0), ("hub_inertia", -1.0), ("hub_inertia", float("nan")),
     ("integrator", -1), ("integrator", 2), ("rho_inf", -0.01), ("rho_inf", 1.01), ("rho_inf", float("nan")),
+    ("station_load_frame", -1), ("station_load_frame", 2), ("precone", 0.36), ("precone", -0.4),
+    ("precone", float("nan")),
 ]
 
 

@@ -28,7 +28,8 @@ pub fn frame_loads(r: &Matrix3<f64>, phi: &Vector3<f64>, f: &Vector3<f64>, m: &V
 /// The six rows [f; J(φ)ᵀ m] that Oᵀ maps onto the body's coordinates.
 #[inline]
 pub fn point_force(phi: &Vector3<f64>, f: &Vector3<f64>, m: &Vector3<f64>) -> [f64; 6] {
-    let jm = if m.iter().all(|v| *v == 0.0) { Vector3::zeros() } else { left_jacobian(phi).transpose() * m };
+    // J(φ)ᵀ = I − a φ̃ + b φ̃² = J(−φ).
+    let jm = if m.iter().all(|v| *v == 0.0) { Vector3::zeros() } else { crate::rotvec::left_jacobian_mul(&-phi, m) };
     [f[0], f[1], f[2], jm[0], jm[1], jm[2]]
 }
 

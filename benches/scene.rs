@@ -42,8 +42,8 @@ fn run(cfg: &SceneConfig, reads: Reads) -> Result<f64, String> {
                 std::hint::black_box(s.outputs());
             }
             Reads::Coupled => {
-                std::hint::black_box(s.loads_and_motion());
-                for (i, st) in s.station_outputs().iter().enumerate() {
+                // The outputs the FMU computes once a step hold the station motion.
+                for (i, st) in std::hint::black_box(s.loads_and_motion()).stations.iter().enumerate() {
                     // The velocity along the station's own x1 (row 1 of its dcm).
                     let vn: f64 = (0..3).map(|c| st.dcm[0][c] * st.v[c]).sum();
                     let r = i as f64 / 18.0;

@@ -536,14 +536,19 @@ impl System {
         (phi, f, m)
     }
 
-    /// The stations' fixed-frame forces and moments at a state, one per station.
-    pub fn station_fixed_loads<'a>(&'a self, s: &'a State) -> impl Iterator<Item = (Vector3<f64>, Vector3<f64>)> + 'a {
-        // Blade-frame loads: R exp(φ̃) F_b = R f.
-        (0..self.stations.len()).map(move |i| {
-            let (_, f, m) = self.station_frame_loads(i, s);
-            let r = &s.frames[self.stations[i].body].r;
-            (r * f, r * m)
-        })
+    /// Station i's fixed-frame position x̄_c + R x, velocity v_c + R (ω × x + u̇), orientation
+    /// R exp(φ̃) and angular velocity R (ω + J(φ) φ̇) at a state (`Frame::point_kinematics` and
+    /// `point_rotation` without the accelerations): the motion the outputs report and the loads' power
+    /// is taken on.
+    pub fn station_kinematics(&self, i: usize, s: &State) -> (Vector3<f64>, Vector3<f64>, nalgebra::Matrix3<f64>, Vector3<f64>) {
+        let st = &self.stations[i];
+        let f = &s.frames[st.body];
+        let (y, yd) = (self.model.body_slice(st.body, &s.z), self.model.body_slice(st.body, &s.zd));
+        let x = Vector3::new(0.0, 0.0, st.s3) + st.observer.displacement(y);
+        let phi = st.observer.rotation(y);
+        let v = f.vc + f.r * (f.omega.cross(&x) + st.observer.displacement(yd));
+        let w = f.r * (f.omega + crate::rotvec::left_jacobian_mul(&phi, &st.observer.rotation(yd)));
+        (f.xc + f.r * x, v, f.r * crate::frame::rodrigues(&phi), w)
     }
 
     /// K̂'s load-stiffness blocks of the stations, ak (−Oᵀ ∂[f; Jᵀ m]/∂φ O_φ), in `pattern_order`'s
@@ -667,12 +672,15 @@ impl System {
         };
         let force = fr.r * local + fixed + inputs.f_ext;
         let mut p_ext = force.dot(&self.point_velocity(lp.body, &lp.observer, lp.s3, s));
-        for (st, (f, m)) in self.stations.iter().zip(self.station_fixed_loads(s)) {
-            p_ext += f.dot(&self.point_velocity(st.body, &st.observer, st.s3, s));
-            if m != Vector3::zeros() {
-                let w = s.frames[st.body].point_rotation(&self.motion(st.body, &st.observer, st.s3, s)).1;
-                p_ext += m.dot(&w);
+        for (i, l) in s.station_loads.iter().enumerate() {
+            if l.iter().all(|v| *v == 0.0) {
+                continue;
             }
+            let (f, m) = (Vector3::new(l[0], l[1], l[2]), Vector3::new(l[3], l[4], l[5]));
+            let (_, v, q, w) = self.station_kinematics(i, s);
+            // Blade-frame loads turn with the station: R exp(φ̃) F_b.
+            let (f, m) = if self.settings.station_loads_follow { (q * f, q * m) } else { (f, m) };
+            p_ext += f.dot(&v) + m.dot(&w);
         }
         if inputs.root_torque != 0.0 {
             let b = &self.model.bodies[0];

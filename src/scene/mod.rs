@@ -672,14 +672,9 @@ impl Scene {
 
     /// The motion of every load station (`StationOutput`).
     pub fn station_outputs(&self) -> Vec<StationOutput> {
-        let s = &self.state;
-        self.sys
-            .stations
-            .iter()
-            .map(|st| {
-                let m = self.sys.motion(st.body, &st.observer, st.s3, s);
-                let (x, v, _) = s.frames[st.body].point_kinematics(&m);
-                let (q, w, _) = s.frames[st.body].point_rotation(&m);
+        (0..self.sys.stations.len())
+            .map(|i| {
+                let (x, v, q, w) = self.sys.station_kinematics(i, &self.state);
                 StationOutput { x: x.into(), v: v.into(), dcm: std::array::from_fn(|k| q.column(k).into()), omega: w.into() }
             })
             .collect()

@@ -39,13 +39,10 @@ impl HubPose {
         HubPose::new(psi, pitch, 0.0, Vector3::zeros(), Matrix3::identity())
     }
 
-    /// The rotation the root is held at, R_hub · R_x1(ψ) · R_x2(β) · R_x3(pitch), fixed components.
-    pub fn root_rotation(&self) -> Matrix3<f64> {
-        let base = self.r * rodrigues(&Vector3::new(self.psi, 0.0, 0.0));
-        match &self.root_turn {
-            Some(t) => base * t.transpose(),
-            None => base,
-        }
+    /// R_x3(−pitch) R_x2(−β): a root triad R* held at R_hub R_x1(ψ) R_x2(β) R_x3(pitch) times this is
+    /// R_hub R_x1(ψ).
+    pub fn root_turn(&self) -> Matrix3<f64> {
+        self.root_turn.unwrap_or_else(Matrix3::identity)
     }
 
     /// The hub's x3 axis turned by ψ about its x1, R_hub (0, −sin ψ, cos ψ), fixed components.

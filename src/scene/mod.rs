@@ -588,8 +588,8 @@ impl Scene {
 
     fn update_azimuth(&self, s: &mut State) {
         // R_hubᵀ R* R_x3(−pitch) R_x2(−β) is R_x1(ψ) for a rigid root.
-        let unturn = rodrigues(&Vector3::new(0.0, 0.0, -s.pitch)) * rodrigues(&Vector3::new(0.0, -s.precone, 0.0));
-        let q = s.hub_pose().r.transpose() * self.root_triad(s) * unturn;
+        let pose = s.hub_pose();
+        let q = pose.r.transpose() * self.root_triad(s) * pose.root_turn();
         let e2 = q.column(1);
         let a = e2[2].atan2(e2[1]);
         let prev = s.azimuth;

@@ -304,11 +304,10 @@ fn station_moments_bend_and_twist_as_beam_theory() {
 fn follower_elastica(alpha: f64) -> (f64, f64, f64) {
     let n = 4000;
     let h = -1.0 / n as f64;
-    // (ψ, ψ', X, Z) with X' = sin(θ_tip − ψ) integrated later once θ_tip is known: first ψ alone.
+    // (ψ, ψ') first; x and z follow from the sampled ψ once θ_tip = ψ(0) is known.
     let f = |s: [f64; 2]| [s[1], alpha * s[0].cos()];
     let mut s = [0.0, 0.0];
     let mut psi = vec![0.0; n + 1];
-    psi[n] = 0.0;
     for k in (0..n).rev() {
         let k1 = f(s);
         let k2 = f(std::array::from_fn(|i| s[i] + 0.5 * h * k1[i]));
@@ -357,8 +356,9 @@ fn follower_tip_force_follows_the_follower_elastica() {
         for w in errors.windows(2) {
             assert!(w[0] / w[1] > 3.0, "α = {alpha}: the error to the follower elastica falls too slowly with substructures: {errors:?}");
         }
-        let (at, bound) = if alpha < 2.0 { (1, 1.5e-3) } else { (2, 1.5e-3) };
-        assert!(errors[at] < bound, "α = {alpha}: tip error {:?} L", errors);
+        // 8 substructures for α = 1, 16 for α = 3.
+        let at = if alpha < 2.0 { 1 } else { 2 };
+        assert!(errors[at] < 1.5e-3, "α = {alpha}: tip errors {errors:?} L");
     }
 }
 

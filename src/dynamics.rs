@@ -429,6 +429,9 @@ pub struct System {
     hub_columns: Vec<(usize, Vector3<f64>)>,
     /// Each station's observer by column, for its load stiffness in K̂ (`station`).
     station_cols: Vec<StationColumns>,
+    /// The relative Newton increments of the last step attempted, in order (a diagnostic: how
+    /// Newton converged; across a frame update the equations change).
+    pub newton_increments: Vec<f64>,
 }
 
 /// A station's observer O gathered by column: every column any row reads, with its six entries, and
@@ -468,7 +471,7 @@ impl System {
         let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
         let station_cols = stations.iter().map(|st| StationColumns::new(&st.observer)).collect();
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
         let order = sys.pattern_order();
         sys.kkt = Some(Box::new(SparseKkt::new(n, &order).expect("the model's K̂ pattern")));
         sys
@@ -1188,6 +1191,7 @@ impl System {
         let mut s = self.copy_of(s0);
         s.t = t_end;
         self.set_station_loads(&mut s, inputs);
+        self.newton_increments.clear();
         for f in s.frames.iter_mut() {
             f.predict(dt);
         }
@@ -1266,7 +1270,10 @@ impl System {
                 // Contraction of this increment against the step's previous one (across a frame
                 // update too, where the ratio also holds the update's change of the equations and so
                 // overestimates the contraction).
-                let theta = last_dz / step_prev_dz;
+                // The step's first increment has no contraction to go by (θ would read 0 and accept
+                // any first increment): it is judged by its own size.
+                let theta = if step_prev_dz.is_finite() { last_dz / step_prev_dz } else { 1.0 };
+                self.newton_increments.push(last_dz);
                 step_prev_dz = last_dz;
                 self.give_back(dz);
                 prev_dz = last_dz;

@@ -48,10 +48,6 @@ impl StationLoadFrame {
 /// Largest |`precone`|, rad (20°; the NREL 5-MW rotor has 2.5°).
 pub const MAX_PRECONE: f64 = 0.35;
 
-/// The smallest Δt at which a reduced model takes lazy frame updates (`frame_update_tol` > 0): below
-/// it the free vibration's energy drifts by more than 1e-4 in 2 s (`tests/solver/energy.rs`).
-pub const LAZY_REDUCED_MIN_DT: f64 = 2e-3;
-
 /// The model of each substructure (Section 3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Reduction {
@@ -330,17 +326,6 @@ impl SceneConfig {
         finite("frame_update_tol", self.frame_update_tol)?;
         if self.frame_update_tol < 0.0 {
             return Err(SolverError::param("frame_update_tol", format!("{} must be >= 0 m", self.frame_update_tol)));
-        }
-        if self.frame_update_tol > 0.0 && self.reduction != Reduction::Full && self.dt < LAZY_REDUCED_MIN_DT {
-            return Err(SolverError::param(
-                "frame_update_tol",
-                format!(
-                    "frame updates only past a gap (frame_update_tol = {} m) on a reduced model at dt = {} s below {LAZY_REDUCED_MIN_DT} s \
-                     drift in energy (the clamped blade's free vibration: 1.2e-4 of its energy in 2 s at dt = 1e-3 s, 1.5e-3 at \
-                     2.5e-4 s); set frame_update_tol = 0 (frames updated every step), dt >= {LAZY_REDUCED_MIN_DT} s, or reduction = 0",
-                    self.frame_update_tol, self.dt
-                ),
-            ));
         }
         finite("mode_cutoff", self.mode_cutoff)?;
         if self.mode_cutoff < 0.0 {

@@ -4,7 +4,7 @@ pub mod config;
 pub mod outputs;
 mod speed_range;
 
-pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad, StationLoadFrame, LAZY_REDUCED_MIN_DT, MAX_PRECONE, MAX_STATIONS};
+pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad, StationLoadFrame, MAX_PRECONE, MAX_STATIONS};
 pub use outputs::{Diagnostics, FrameOutput, Outputs, StationOutput};
 
 use crate::assembly::{End, Model, Partner, Row};

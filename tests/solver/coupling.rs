@@ -509,3 +509,56 @@ fn bad_station_moments_and_precone_are_refused() {
     }
     assert!(flexblade::scene::StationLoadFrame::from_code(2).unwrap_err().to_string().contains("station_load_frame"));
 }
+
+/// Newton under follower loads: K̂ holds their load stiffness, so it is the exact tangent at the
+/// step's start and the second increment is quadratic in the first. The solver keeps K̂ within a step
+/// (modified Newton), so what shows it is the first contraction θ = e₂/e₁ of a step that raises a
+/// settled follower force and moment (P L²/E I = 0.5, frames held) by δ: θ falls in proportion to δ,
+/// 2 ± 0.3 times per halving of δ = 10, 5, 2.5 %, and is below 1e-3 at 10 % (measured 3.7e-4, 1.8e-4,
+/// 8.4e-5). Without the load stiffness θ is |K̂⁻¹ K_L| whatever δ (0.035, 0.033, 0.032 measured with
+/// it switched off).
+#[test]
+fn newton_under_follower_loads_has_the_exact_tangent() {
+    let b = uniform(1e6, 1e6);
+    let (l, ei) = (b.length, b.e * b.i2);
+    let p = 0.5 * ei / (l * l);
+    let cfg = SceneConfig {
+        blade: BladeSource::Uniform(b),
+        root_joint: RootJoint::Clamped,
+        substructures: 2,
+        elements: 8,
+        scene_load: false,
+        update_frames: false,
+        load_stations: format!("{l}"),
+        load_radius: l,
+        station_load_frame: StationLoadFrame::Blade,
+        damping_ratio: 0.9,
+        damping_omega: 3.5,
+        dt: 0.5,
+        reuse_factorization: false,
+        newton_tol: 1e-14,
+        ..SceneConfig::full_fe()
+    };
+    let mut s = Scene::new(&cfg).unwrap();
+    let mut inputs = Inputs::default();
+    inputs.f_station[0] = [p, 0.0, 0.0];
+    inputs.m_station[0] = [0.0, 0.3 * p * l, 0.0];
+    for _ in 0..40 {
+        s.advance(0.5, &inputs).unwrap();
+    }
+    let mut thetas = Vec::new();
+    for delta in [0.1, 0.05, 0.025] {
+        let mut t = s.clone();
+        let mut raised = inputs;
+        raised.f_station[0][0] *= 1.0 + delta;
+        raised.m_station[0][1] *= 1.0 + delta;
+        t.advance(0.5, &raised).unwrap();
+        let e = &t.system().newton_increments;
+        eprintln!("δ = {delta}: increments {:?}", e.iter().map(|v| format!("{v:.2e}")).collect::<Vec<_>>());
+        thetas.push(e[1] / e[0]);
+    }
+    assert!(thetas[0] < 1e-3, "first contraction {thetas:?}");
+    for w in thetas.windows(2) {
+        assert!((w[0] / w[1] - 2.0).abs() <= 0.3, "the first contraction does not fall with the load increment: {thetas:?}");
+    }
+}

@@ -3,7 +3,7 @@
 //! amplification matrix predicts, and the order of convergence in Δt.
 
 use flexblade::newmark::Newmark;
-use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig, LAZY_REDUCED_MIN_DT};
+use flexblade::scene::{Inputs, RootJoint, Scene, SceneConfig};
 
 fn config(alpha: f64, dt: f64) -> SceneConfig {
     config_from(SceneConfig::full_fe(), alpha, dt)
@@ -141,16 +141,14 @@ fn lazy_frame_updates_keep_the_energy_at_small_steps() {
         let worst = lazy_energy(false, 1e-3, dt, 2.0);
         assert!(worst < 2e-5, "full FE model, dt {dt:e}: largest relative energy change {worst:e}");
     }
-    // The reduced model drifts more as Δt shrinks (1.2e-4 at 1e-3 s, 1.5e-3 at 2.5e-4 s, against 7.6e-7
-    // with updates every step): from `LAZY_REDUCED_MIN_DT` = 2e-3 s it keeps 1e-4 (measured 2.4e-6 to
-    // 4.0e-5 with 1e-5 to 1 mm), below it the settings are refused with the reason.
-    for dt in [0.02, 5e-3, LAZY_REDUCED_MIN_DT] {
+    // The reduced model too, from Δt = 0.02 s down (measured 8.2e-7 to 3.0e-6 with 1e-5 and 1 mm). It
+    // drifted as Δt shrank (1.2e-4 at 1e-3 s, 1.5e-3 at 2.5e-4 s, so that Δt < 2e-3 s was refused)
+    // while Newton accepted a step's first increment whatever its size: without frame updates after
+    // it, no contraction was known and the stopping rule read θ = 0.
+    for dt in [0.02, 5e-3, 1e-3, 2.5e-4] {
         for tol in [1e-5, 1e-3] {
             let worst = lazy_energy(true, tol, dt, 2.0);
-            assert!(worst < 1e-4, "reduced model, dt {dt:e}, frame_update_tol {tol:e}: largest relative energy change {worst:e}");
+            assert!(worst < 2e-5, "reduced model, dt {dt:e}, frame_update_tol {tol:e}: largest relative energy change {worst:e}");
         }
     }
-    let refused = Scene::new(&SceneConfig { frame_update_tol: 1e-3, ..config_from(SceneConfig::default(), 0.0, 1e-3) });
-    let msg = refused.err().map(|e| e.to_string()).unwrap_or_default();
-    assert!(msg.contains("frame_update_tol") && msg.contains("frame_update_tol = 0") && msg.contains("dt >="), "reduced model with lazy updates at dt 1e-3: {msg:?}");
 }

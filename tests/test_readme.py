@@ -90,7 +90,7 @@ def test_python_example_runs_as_written(block):
 def test_there_are_examples_to_run():
     assert fenced("python"), "the README has no fmpy example"
     others = " ".join(" ".join(commands(b)) for b in other_bash_blocks())
-    for what in ("examples/rotor3.py", "-m flexblade_batch", "tests/c_host/host.c"):
+    for what in ("examples/rotor3.py", "-m flexblade.batch", "tests/c_host/host.c"):
         assert what in others, f"the README has no runnable example with {what}"
 
 

@@ -15,7 +15,7 @@ import shutil
 import tempfile
 import threading
 import time
-from flexblade_fmi import logger_callbacks
+from ..fmi import logger_callbacks
 
 _LOCK = threading.Lock()
 _EXTRACTED = {}  # fmu sha256 -> (unzipdir, model description)

@@ -1,0 +1,45 @@
+"""Small fmpy helpers shared by the fmpy tests, the examples, the rotor and turbine masters and the batch
+runner (`flexblade.fmi`)."""
+
+import ctypes
+
+
+def set_values(fmu, variables, values):
+    """Sets `values` ({name: value}) on an fmpy FMU2Slave with the setter of each variable's type in the
+    model description; `variables` maps names to fmpy's ModelVariable."""
+    for name, value in values.items():
+        v = variables[name]
+        if v.type == "Real":
+            fmu.setReal([v.valueReference], [float(value)])
+        elif v.type == "Integer":
+            fmu.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            fmu.setBoolean([v.valueReference], [bool(value)])
+        else:
+            fmu.setString([v.valueReference], [value])
+
+
+# Every logger registered with fmpy's native logger proxy, kept for the life of the process: the proxy
+# (fmpy/logging, one per process) holds the C pointer of the last logger registered, not a reference to
+# it, and fmpy's default callbacks forward through that pointer too. Once the callbacks of a finished
+# instance were collected, the next FMU that logged through the proxy called freed memory: the
+# fmucontainer runtime, which logs while it instantiates, crashed the test process (segfault in
+# fmi2Instantiate after test_guid_mismatch).
+_REGISTERED = []
+
+
+def logger_callbacks(logger):
+    """fmi2 callback functions with fmpy's allocator and `logger(component, instance_name, status,
+    category, message)` as the logger, registered with fmpy's logger proxy and kept alive for the
+    process (see _REGISTERED)."""
+    from fmpy.fmi1 import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                           fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(ctypes.byref(callbacks))
+    _REGISTERED.append(callbacks)
+    return callbacks

@@ -1,0 +1,351 @@
+"""Blade-element momentum aerodynamics for the turbine master (`flexblade.aero`): the equations of
+CCBlade (Ning, "A simple solution method for the blade element momentum equations with guaranteed
+convergence", Wind Energy 17, 2014; NREL's implementation in `wisdem.ccblade`), vectorized over every
+station of every blade, and the readers of the AeroDyn files they take their data from.
+
+What is CCBlade's and what is not:
+- One residual in the inflow angle φ per station (CCBlade's `inductionFactors`): Prandtl tip and hub
+  losses, Buhl's high-induction correction, wake rotation, drag in the induction; bracketed as
+  CCBlade brackets it and solved by a safeguarded regula falsi (Illinois) to |Δφ| ≤ 1e-13 instead of
+  Brent's method, the same root.
+- The polars as CCBlade smooths them (`CCAirfoil`: a bicubic smoothing spline in α with s = 0.01 for
+  cl, 0.001 for cd, 0.0001 for cm, one Reynolds number), built here with the same scipy call.
+- The inflow of CCBlade's `windComponents` (precone, precurve, presweep, tilt, power-law shear) and its
+  trapezoidal thrust and torque (`thrustTorque`, the loads zero at Rhub and Rtip), for checking against
+  CCBlade; the turbine master forms the inflow from the stations' own motion instead.
+- The pitching moment per unit length ½ ρ W² c² cm, which CCBlade does not report.
+Quasi-steady: no dynamic inflow, no unsteady airfoil aerodynamics.
+"""
+
+import math
+import pathlib
+
+import numpy as np
+
+
+class InputError(ValueError):
+    """A malformed input file: the message names the file and the line."""
+
+
+def _lines(path):
+    path = pathlib.Path(path)
+    try:
+        return path, path.read_text().splitlines()
+    except OSError as e:
+        raise InputError(f"{path}: cannot read: {e.strerror}") from e
+
+
+def _numbers(path, lines, i, count, what):
+    """The first `count` numbers of line i (0-based), or InputError naming file, line and what."""
+    if i >= len(lines):
+        raise InputError(f"{path}:{len(lines)}: end of file: expected {what}")
+    fields = lines[i].split()
+    try:
+        values = [float(f) for f in fields[:count]]
+    except ValueError:
+        values = []
+    if len(values) < count:
+        raise InputError(f"{path}:{i + 1}: expected {what} ({count} numbers), found '{lines[i].strip()}'")
+    return values
+
+
+def _keyword(path, lines, key):
+    """Line index and value (the first field) of the line whose second field is `key`."""
+    for i, line in enumerate(lines):
+        fields = line.split()
+        if len(fields) >= 2 and fields[1] == key:
+            return i, fields[0]
+    raise InputError(f"{path}: no line with {key}")
+
+
+def _count(path, lines, key):
+    i, v = _keyword(path, lines, key)
+    try:
+        n = int(v)
+    except ValueError:
+        raise InputError(f"{path}:{i + 1}: {key} = '{v}' is not an integer") from None
+    if n < 1:
+        raise InputError(f"{path}:{i + 1}: {key} = {n} must be at least 1")
+    return i, n
+
+
+def read_aerodyn_blade(path):
+    """An AeroDyn v15 blade file: exactly NumBlNds rows after the two header lines (anything after them,
+    such as the extra row and comment of the NREL 5-MW file, is not read). Returns a dict of arrays:
+    span (m from the root along the blade), crv_ac and swp_ac (m, the aerodynamic centre's offsets),
+    crv_ang (rad), twist (rad), chord (m), af_id (1-based airfoil index)."""
+    path, lines = _lines(path)
+    i, n = _count(path, lines, "NumBlNds")
+    rows = [_numbers(path, lines, i + 3 + k, 7, f"blade node {k + 1} of NumBlNds = {n} (BlSpn BlCrvAC BlSwpAC "
+                                                   "BlCrvAng BlTwist BlChord BlAFID)") for k in range(n)]
+    a = np.array(rows)
+    span = a[:, 0]
+    if np.any(np.diff(span) <= 0):
+        k = int(np.argmax(np.diff(span) <= 0)) + 1
+        raise InputError(f"{path}:{i + 4 + k}: BlSpn = {span[k]} does not increase")
+    if np.any(a[:, 5] <= 0):
+        k = int(np.argmax(a[:, 5] <= 0))
+        raise InputError(f"{path}:{i + 4 + k}: BlChord = {a[k, 5]} must be > 0")
+    ids = a[:, 6]
+    if np.any(ids != np.round(ids)) or np.any(ids < 1):
+        k = int(np.argmax((ids != np.round(ids)) | (ids < 1)))
+        raise InputError(f"{path}:{i + 4 + k}: BlAFID = {ids[k]} is not an airfoil number (1, 2, ...)")
+    return {"span": span, "crv_ac": a[:, 1], "swp_ac": a[:, 2], "crv_ang": np.deg2rad(a[:, 3]),
+            "twist": np.deg2rad(a[:, 4]), "chord": a[:, 5], "af_id": ids.astype(int)}
+
+
+def read_airfoil_names(path):
+    """The airfoil files of an AeroDyn v15 main file (AFNames, NumAFfiles of them), as paths resolved
+    against the main file's folder."""
+    path, lines = _lines(path)
+    i, n = _count(path, lines, "NumAFfiles")
+    names = []
+    for k in range(n):
+        j = i + 1 + k
+        if j >= len(lines) or not lines[j].strip().startswith('"'):
+            raise InputError(f"{path}:{j + 1}: expected airfoil file {k + 1} of NumAFfiles = {n} (a quoted name)")
+        names.append(path.parent / lines[j].strip().split('"')[1])
+    return names
+
+
+class Polar:
+    """One airfoil's cl, cd, cm against α, smoothed as CCBlade's CCAirfoil does (one Reynolds number)."""
+
+    def __init__(self, alpha_deg, cl, cd, cm, name=""):
+        from scipy.interpolate import RectBivariateSpline
+        self.name = name
+        alpha = np.deg2rad(np.asarray(alpha_deg, dtype=float))
+        re = [1e1, 1e15]
+        k = min(len(alpha) - 1, 3)
+        self._cl = RectBivariateSpline(alpha, re, np.c_[cl, cl], kx=k, ky=1, s=0.01)
+        self._cd = RectBivariateSpline(alpha, re, np.c_[cd, cd], kx=k, ky=1, s=0.001)
+        self._cm = RectBivariateSpline(alpha, re, np.c_[cm, cm], kx=k, ky=1, s=0.0001)
+        self.table = (np.asarray(alpha_deg, dtype=float), np.asarray(cl), np.asarray(cd), np.asarray(cm))
+
+    def evaluate(self, alpha):
+        """(cl, cd, cm) at α (rad, any shape)."""
+        a = np.asarray(alpha, dtype=float)
+        re = np.full(a.shape, 1e6)
+        return self._cl.ev(a, re), self._cd.ev(a, re), self._cm.ev(a, re)
+
+
+def read_polar(path):
+    """An AeroDyn v15 (AirfoilInfo) airfoil file with one table: NumAlf rows of α (deg), cl, cd, cm."""
+    path, lines = _lines(path)
+    i, tabs = _count(path, lines, "NumTabs")
+    if tabs != 1:
+        raise InputError(f"{path}:{i + 1}: NumTabs = {tabs}; only one table (one Reynolds number) is read")
+    i, n = _count(path, lines, "NumAlf")
+    j = i + 1
+    rows = []
+    while len(rows) < n:
+        if j >= len(lines):
+            raise InputError(f"{path}:{len(lines)}: end of file after {len(rows)} of NumAlf = {n} rows")
+        if not lines[j].strip().startswith("!"):
+            rows.append(_numbers(path, lines, j, 4, f"polar row {len(rows) + 1} of NumAlf = {n} (alpha cl cd cm)"))
+        j += 1
+    a = np.array(rows)
+    if np.any(np.diff(a[:, 0]) <= 0):
+        raise InputError(f"{path}: the angles of attack do not increase")
+    return Polar(a[:, 0], a[:, 1], a[:, 2], a[:, 3], name=path.stem)
+
+
+class Rotor:
+    """The aerodynamic description of a rotor: stations at radii r (m from the rotation axis along the
+    undeformed coned blade, CCBlade's r), their chord, twist (rad, positive towards feather, so that it
+    lowers the angle of attack), airfoil polars, Rhub, Rtip, B blades, air density."""
+
+    def __init__(self, r, chord, twist, polars, Rhub, Rtip, B=3, rho=1.225):
+        self.r = np.asarray(r, dtype=float)
+        self.chord = np.asarray(chord, dtype=float)
+        self.twist = np.asarray(twist, dtype=float)
+        self.polars = list(polars)
+        self.Rhub, self.Rtip, self.B, self.rho = float(Rhub), float(Rtip), int(B), float(rho)
+        # Stations by polar, for evaluating each spline once on all its stations.
+        ids = [id(p) for p in self.polars]
+        self._groups = [(p, np.array([k for k, q in enumerate(ids) if q == id(p)]))
+                        for p in {id(p): p for p in self.polars}.values()]
+
+    @classmethod
+    def nrel5mw(cls, examples, hub_radius=1.5, tip_radius=63.0, rho=1.225):
+        """The NREL 5-MW rotor from an OpenFAST NREL-5MW case folder (ROSCO's `Examples/Test_Cases/
+        NREL-5MW`): the AeroDyn blade's nodes at r = hub_radius + span, Rhub = hub_radius and Rtip =
+        ElastoDyn's TipRad (63 m; the last AeroDyn node lies at 62.9999 m), the node on Rhub moved inward as
+        CCBlade moves it (to 1 % of the span), so that both codes see the same stations, as ROSCO's
+        toolbox sets CCBlade up for this rotor."""
+        examples = pathlib.Path(examples)
+        blade = read_aerodyn_blade(examples / "NRELOffshrBsline5MW_AeroDyn_blade.dat")
+        names = read_airfoil_names(examples / "NRELOffshrBsline5MW_Onshore_AeroDyn15.dat")
+        polars = [read_polar(p) for p in names]
+        if blade["af_id"].max() > len(polars):
+            raise InputError(f"{examples}: BlAFID {blade['af_id'].max()} but {len(polars)} airfoil files")
+        r = hub_radius + blade["span"]
+        return cls(ccblade_radii(r, hub_radius, tip_radius), blade["chord"], blade["twist"],
+                   [polars[k - 1] for k in blade["af_id"]], hub_radius, tip_radius, B=3, rho=rho)
+
+    def coefficients(self, alpha):
+        """(cl, cd, cm) of every station (last axis) at α (rad, shape (..., n))."""
+        alpha = np.asarray(alpha, dtype=float)
+        cl, cd, cm = np.empty_like(alpha), np.empty_like(alpha), np.empty_like(alpha)
+        for polar, idx in self._groups:
+            cl[..., idx], cd[..., idx], cm[..., idx] = polar.evaluate(alpha[..., idx])
+        return cl, cd, cm
+
+    def residual(self, phi, Vx, Vy, theta):
+        """CCBlade's inductionFactors (all options on) at inflow angle φ: (fzero, a, ap, cl, cd, cm)."""
+        cl, cd, cm = self.coefficients(phi - theta)
+        return induction(phi, self.r, self.chord, self.Rhub, self.Rtip, cl, cd, self.B, Vx, Vy) + (cl, cd, cm)
+
+    def solve(self, Vx, Vy, pitch=0.0, twist=None):
+        """Loads per unit length at every station for inflow (Vx, Vy) (m/s, CCBlade's blade-aligned
+        components: Vx normal to the rotor plane, Vy in it, against the rotation; shape (..., n)) and
+        blade pitch (rad, towards feather; scalar or broadcastable). `twist` replaces the stations'
+        twist (the elastic twist added, say). Returns a dict of arrays: Np, Tp (N/m, normal to and in
+        the plane, CCBlade's), Mp (N m/m, the pitching moment ½ ρ W² c² cm, positive nose up), phi,
+        alpha, a, ap, W, cl, cd, cm."""
+        Vx, Vy = np.broadcast_arrays(np.asarray(Vx, dtype=float), np.asarray(Vy, dtype=float))
+        theta = (self.twist if twist is None else np.asarray(twist, dtype=float)) + pitch
+        theta = np.broadcast_to(theta, Vx.shape)
+        phi = self._inflow_angle(Vx, Vy, theta)
+        _, a, ap, cl, cd, cm = self.residual(phi, Vx, Vy, theta)
+        # CCBlade's relativeWind.
+        W = np.where(np.abs(a) > 10, Vy * (1 + ap) / np.cos(phi),
+                     np.where(np.abs(ap) > 10, Vx * (1 - a) / np.sin(phi), np.hypot(Vx * (1 - a), Vy * (1 + ap))))
+        cn = cl * np.cos(phi) + cd * np.sin(phi)
+        ct = cl * np.sin(phi) - cd * np.cos(phi)
+        q = 0.5 * self.rho * W ** 2
+        live = (Vx != 0) & (Vy != 0)
+        out = {"Np": cn * q * self.chord, "Tp": ct * q * self.chord, "Mp": cm * q * self.chord ** 2, "phi": phi,
+               "alpha": phi - theta, "a": a, "ap": ap, "W": W, "cl": cl, "cd": cd, "cm": cm}
+        return {k: np.where(live, v, 0.0) for k, v in out.items()}
+
+    def _inflow_angle(self, Vx, Vy, theta):
+        """The root of the residual in φ, bracketed as CCBlade brackets it: (ε, π/2); when the residual
+        has one sign there, (−π/4, −ε) if it changes sign there, else (π/2, π − ε)."""
+        eps = 1e-6
+        f = lambda p: self.residual(p, Vx, Vy, theta)[0]  # noqa: E731
+        lo, hi = np.full(Vx.shape, eps), np.full(Vx.shape, math.pi / 2)
+        flo, fhi = f(lo), f(hi)
+        same = flo * fhi > 0
+        if np.any(same):
+            fm, fe = f(np.full(Vx.shape, -math.pi / 4)), f(np.full(Vx.shape, -eps))
+            brake = same & (fm < 0) & (fe > 0)
+            lo = np.where(brake, -math.pi / 4, np.where(same, math.pi / 2, lo))
+            hi = np.where(brake, -eps, np.where(same, math.pi - eps, hi))
+            flo, fhi = f(lo), f(hi)
+        # Illinois regula falsi, bisecting where it stalls; the bracket always holds the root.
+        side = np.zeros(Vx.shape)
+        x = 0.5 * (lo + hi)
+        for _ in range(200):
+            x = np.where(fhi != flo, hi - fhi * (hi - lo) / (fhi - flo), 0.5 * (lo + hi))
+            x = np.where((x <= np.minimum(lo, hi)) | (x >= np.maximum(lo, hi)), 0.5 * (lo + hi), x)
+            fx = f(x)
+            left = np.sign(fx) == np.sign(flo)
+            # The end kept twice in a row has its value halved (Illinois).
+            lo, flo, fhi = np.where(left, x, lo), np.where(left, fx, flo), np.where(left & (side == 1), 0.5 * fhi, fhi)
+            hi, fhi, flo = np.where(~left, x, hi), np.where(~left, fx, fhi), np.where(~left & (side == -1), 0.5 * flo, flo)
+            side = np.where(left, 1, -1)
+            if np.all((np.abs(hi - lo) <= 1e-13) | (fx == 0)):
+                break
+        return x
+
+    def lump(self, per_length):
+        """Point loads at the stations from loads per unit length (last axis): the trapezoid rule over
+        Rhub, the stations and Rtip with the loads zero at Rhub and Rtip (CCBlade's integration of
+        thrust and torque), so that Σ point loads = CCBlade's integral for a straight blade. Station i
+        takes (r_{i+1} − r_{i−1}) / 2 of it, with r_0 = Rhub and r_{n+1} = Rtip."""
+        full = np.concatenate(([self.Rhub], self.r, [self.Rtip]))
+        return np.asarray(per_length) * 0.5 * (full[2:] - full[:-2])
+
+
+def ccblade_radii(r, Rhub, Rtip):
+    """The radii CCBlade computes at: a first node on Rhub moved to 1 % of the span (or the mean of the
+    first two fractions, if smaller), a last node on Rtip to 99 % (or the mean of the last two, if larger)."""
+    r = np.array(r, dtype=float)
+    nd = (r - r[0]) / (r[-1] - r[0])
+    out = r.copy()
+    if Rhub == r[0]:
+        out[0] = np.interp(min(0.01, nd[:2].mean()), nd, r)
+    if Rtip == r[-1]:
+        out[-1] = np.interp(max(0.99, nd[-2:].mean()), nd, r)
+    return out
+
+
+def induction(phi, r, chord, Rhub, Rtip, cl, cd, B, Vx, Vy):
+    """CCBlade's `inductionFactors` with drag, hub and tip losses and wake rotation, vectorized:
+    (fzero, a, ap)."""
+    sigma_p = B / 2.0 / math.pi * chord / r
+    sphi, cphi = np.sin(phi), np.cos(phi)
+    cn = cl * cphi + cd * sphi
+    ct = cl * sphi - cd * cphi
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        Ftip = 2.0 / math.pi * np.arccos(np.exp(-(B / 2.0 * (Rtip - r) / (r * np.abs(sphi)))))
+        Fhub = 2.0 / math.pi * np.arccos(np.exp(-(B / 2.0 * (r - Rhub) / (Rhub * np.abs(sphi)))))
+        F = Ftip * Fhub
+        k = sigma_p * cn / 4.0 / F / sphi / sphi
+        kp = sigma_p * ct / 4.0 / F / sphi / cphi
+        g1 = 2.0 * F * k - (10.0 / 9 - F)
+        g2 = 2.0 * F * k - (4.0 / 3 - F) * F
+        g3 = 2.0 * F * k - (25.0 / 9 - 2 * F)
+        buhl = np.where(np.abs(g3) < 1e-6, 1.0 - 1.0 / 2.0 / np.sqrt(g2), (g1 - np.sqrt(g2)) / g3)
+        a = np.where(phi > 0, np.where(k <= 2.0 / 3.0, k / (1 + k), buhl), np.where(k > 1, k / (k - 1), 0.0))
+        ap = kp / (1 - kp)
+        lambda_r = Vy / Vx
+        fzero = np.where(phi > 0, sphi / (1 - a) - cphi / lambda_r * (1 - kp), sphi * (1 - k) - cphi / lambda_r * (1 - kp))
+    return fzero, a, ap
+
+
+def curvature(r, precurve, presweep, precone):
+    """CCBlade's defineCurvature: azimuthal coordinates (x_az, y_az, z_az), the local cone angle and the
+    path length s along the blade."""
+    x_az = -r * math.sin(precone) + precurve * math.cos(precone)
+    z_az = r * math.cos(precone) + precurve * math.sin(precone)
+    y_az = presweep
+    seg = np.arctan2(-np.diff(x_az), np.diff(z_az))
+    cone = np.concatenate(([seg[0]], 0.5 * (seg[:-1] + seg[1:]), [seg[-1]]))
+    s = np.concatenate(([0.0], np.cumsum(np.sqrt(np.diff(precurve) ** 2 + np.diff(presweep) ** 2 + np.diff(r) ** 2))))
+    return x_az, y_az, z_az, cone, s
+
+
+def wind_components(r, precurve, presweep, precone, tilt, azimuth, Uinf, omega, hub_height, shear):
+    """CCBlade's windComponents without yaw (angles in rad, Ω in rad/s; Uinf scalar or per station):
+    (Vx, Vy)."""
+    sa, ca, st, ct = math.sin(azimuth), math.cos(azimuth), math.sin(tilt), math.cos(tilt)
+    x_az, y_az, z_az, cone, _ = curvature(r, precurve, presweep, precone)
+    sc, cc = np.sin(cone), np.cos(cone)
+    height = (y_az * sa + z_az * ca) * ct - x_az * st
+    V = Uinf * (1 + height / hub_height) ** shear
+    Vx = V * ((st * ca) * sc + ct * cc) - omega * y_az * sc
+    Vy = V * (st * sa) + omega * z_az
+    return Vx, Vy
+
+
+def thrust_torque(Np, Tp, r, precurve, presweep, precone, Rhub, Rtip, precurve_tip=0.0, presweep_tip=0.0):
+    """CCBlade's thrustTorque: one blade's thrust and torque (trapezoid over Rhub, the stations and Rtip,
+    the loads zero at both ends)."""
+    rf = np.concatenate(([Rhub], r, [Rtip]))
+    cf = np.concatenate(([0.0], precurve, [precurve_tip]))
+    sf = np.concatenate(([0.0], presweep, [presweep_tip]))
+    Nf = np.concatenate(([0.0], Np, [0.0]))
+    Tf = np.concatenate(([0.0], Tp, [0.0]))
+    _, _, z_az, cone, s = curvature(rf, cf, sf, precone)
+    ds = np.diff(s)
+    thrust, torque = Nf * np.cos(cone), Tf * z_az
+    return float(np.sum(0.5 * (thrust[:-1] + thrust[1:]) * ds)), float(np.sum(0.5 * (torque[:-1] + torque[1:]) * ds))
+
+
+def evaluate(rotor, Uinf, omega, pitch, precone=0.0, tilt=0.0, shear=0.0, hub_height=90.0, sectors=8):
+    """Rotor thrust (N), torque (N m) and power (W) as CCBlade's `evaluate` forms them: every blade's
+    loads averaged over `sectors` azimuths (one without tilt and shear). Angles in rad, Ω in rad/s."""
+    n = len(rotor.r)
+    zero = np.zeros(n)
+    nsec = 1 if tilt == 0.0 and shear == 0.0 else max(4, sectors)
+    azimuths = np.linspace(0.0, 2 * math.pi, nsec + 1)[:-1]
+    V = np.array([wind_components(rotor.r, zero, zero, precone, tilt, az, Uinf, omega, hub_height, shear) for az in azimuths])
+    loads = rotor.solve(V[:, 0], V[:, 1], pitch)
+    T = Q = 0.0
+    for k in range(nsec):
+        t, q = thrust_torque(loads["Np"][k], loads["Tp"][k], rotor.r, zero, zero, precone, rotor.Rhub, rotor.Rtip)
+        T += rotor.B * t / nsec
+        Q += rotor.B * q / nsec
+    return T, Q, Q * omega

@@ -150,6 +150,10 @@ def read_polar(path):
     return Polar(a[:, 0], a[:, 1], a[:, 2], a[:, 3], name=path.stem)
 
 
+# The polar table's step, rad (0.01°).
+TABLE_STEP = math.radians(0.01)
+
+
 class Rotor:
     """The aerodynamic description of a rotor: stations at radii r (m from the rotation axis along the
     undeformed coned blade, CCBlade's r), their chord, twist (rad, positive towards feather, so that it
@@ -161,10 +165,13 @@ class Rotor:
         self.twist = np.asarray(twist, dtype=float)
         self.polars = list(polars)
         self.Rhub, self.Rtip, self.B, self.rho = float(Rhub), float(Rtip), int(B), float(rho)
-        # Stations by polar, for evaluating each spline once on all its stations.
-        ids = [id(p) for p in self.polars]
-        self._groups = [(p, np.array([k for k, q in enumerate(ids) if q == id(p)]))
-                        for p in {id(p): p for p in self.polars}.values()]
+        # The splines tabulated every TABLE_STEP from −π to π, one row per station, for a lookup of every
+        # station at once (8 spline evaluations per residual were 60 % of a turbine step).
+        unique = {id(p): p for p in self.polars}
+        grid = np.arange(-math.pi, math.pi + TABLE_STEP / 2, TABLE_STEP)
+        tables = {k: np.stack(p.evaluate(grid)) for k, p in unique.items()}
+        self._table = np.stack([tables[id(p)] for p in self.polars], axis=1)  # (3, n, grid)
+        self._grid0 = grid[0]
 
     @classmethod
     def nrel5mw(cls, examples, hub_radius=1.5, tip_radius=63.0, rho=1.225):
@@ -184,11 +191,16 @@ class Rotor:
                    [polars[k - 1] for k in blade["af_id"]], hub_radius, tip_radius, B=3, rho=rho)
 
     def coefficients(self, alpha):
-        """(cl, cd, cm) of every station (last axis) at α (rad, shape (..., n))."""
-        alpha = np.asarray(alpha, dtype=float)
-        cl, cd, cm = np.empty_like(alpha), np.empty_like(alpha), np.empty_like(alpha)
-        for polar, idx in self._groups:
-            cl[..., idx], cd[..., idx], cm[..., idx] = polar.evaluate(alpha[..., idx])
+        """(cl, cd, cm) of every station (last axis) at α (rad, shape (..., n), wrapped into [−π, π)):
+        the polars' smoothing splines tabulated every TABLE_STEP, linear in between (within 2e-6 of the
+        splines, `tests/test_aero.py`)."""
+        alpha = (np.asarray(alpha, dtype=float) + math.pi) % (2 * math.pi) - math.pi
+        u = (alpha - self._grid0) / TABLE_STEP
+        k = np.clip(np.floor(u).astype(np.intp), 0, self._table.shape[-1] - 2)
+        f = u - k
+        station = np.broadcast_to(np.arange(alpha.shape[-1]), alpha.shape)
+        lo, hi = self._table[:, station, k], self._table[:, station, k + 1]
+        cl, cd, cm = lo + f * (hi - lo)
         return cl, cd, cm
 
     def residual(self, phi, Vx, Vy, theta):
@@ -196,17 +208,19 @@ class Rotor:
         cl, cd, cm = self.coefficients(phi - theta)
         return induction(phi, self.r, self.chord, self.Rhub, self.Rtip, cl, cd, self.B, Vx, Vy) + (cl, cd, cm)
 
-    def solve(self, Vx, Vy, pitch=0.0, twist=None):
+    def solve(self, Vx, Vy, pitch=0.0, twist=None, phi0=None):
         """Loads per unit length at every station for inflow (Vx, Vy) (m/s, CCBlade's blade-aligned
         components: Vx normal to the rotor plane, Vy in it, against the rotation; shape (..., n)) and
         blade pitch (rad, towards feather; scalar or broadcastable). `twist` replaces the stations'
-        twist (the elastic twist added, say). Returns a dict of arrays: Np, Tp (N/m, normal to and in
-        the plane, CCBlade's), Mp (N m/m, the pitching moment ½ ρ W² c² cm, positive nose up), phi,
-        alpha, a, ap, W, cl, cd, cm."""
+        twist (the elastic twist added, say). `phi0`, inflow angles of a nearby solution (the last
+        step's), narrows the bracket to ±0.02 rad around them where the residual changes sign there
+        (the same root, found in fewer iterations). Returns a dict of arrays: Np, Tp (N/m, normal to
+        and in the plane, CCBlade's), Mp (N m/m, the pitching moment ½ ρ W² c² cm, positive nose up),
+        phi, alpha, a, ap, W, cl, cd, cm."""
         Vx, Vy = np.broadcast_arrays(np.asarray(Vx, dtype=float), np.asarray(Vy, dtype=float))
         theta = (self.twist if twist is None else np.asarray(twist, dtype=float)) + pitch
         theta = np.broadcast_to(theta, Vx.shape)
-        phi = self._inflow_angle(Vx, Vy, theta)
+        phi = self._inflow_angle(Vx, Vy, theta, phi0)
         _, a, ap, cl, cd, cm = self.residual(phi, Vx, Vy, theta)
         # CCBlade's relativeWind.
         W = np.where(np.abs(a) > 10, Vy * (1 + ap) / np.cos(phi),
@@ -219,13 +233,21 @@ class Rotor:
                "alpha": phi - theta, "a": a, "ap": ap, "W": W, "cl": cl, "cd": cd, "cm": cm}
         return {k: np.where(live, v, 0.0) for k, v in out.items()}
 
-    def _inflow_angle(self, Vx, Vy, theta):
+    def _inflow_angle(self, Vx, Vy, theta, phi0=None):
         """The root of the residual in φ, bracketed as CCBlade brackets it: (ε, π/2); when the residual
         has one sign there, (−π/4, −ε) if it changes sign there, else (π/2, π − ε)."""
         eps = 1e-6
         f = lambda p: self.residual(p, Vx, Vy, theta)[0]  # noqa: E731
         lo, hi = np.full(Vx.shape, eps), np.full(Vx.shape, math.pi / 2)
         flo, fhi = f(lo), f(hi)
+        if phi0 is not None:
+            # Inside CCBlade's first bracket only, so that the root is the one it would find.
+            near_lo = np.clip(np.broadcast_to(phi0, Vx.shape) - 0.02, eps, math.pi / 2)
+            near_hi = np.clip(np.broadcast_to(phi0, Vx.shape) + 0.02, eps, math.pi / 2)
+            fl, fh = f(near_lo), f(near_hi)
+            tight = (flo * fhi <= 0) & (fl * fh <= 0) & (near_lo < near_hi)
+            lo, hi = np.where(tight, near_lo, lo), np.where(tight, near_hi, hi)
+            flo, fhi = np.where(tight, fl, flo), np.where(tight, fh, fhi)
         same = flo * fhi > 0
         if np.any(same):
             fm, fe = f(np.full(Vx.shape, -math.pi / 4)), f(np.full(Vx.shape, -eps))
@@ -233,20 +255,30 @@ class Rotor:
             lo = np.where(brake, -math.pi / 4, np.where(same, math.pi / 2, lo))
             hi = np.where(brake, -eps, np.where(same, math.pi - eps, hi))
             flo, fhi = f(lo), f(hi)
-        # Illinois regula falsi, bisecting where it stalls; the bracket always holds the root.
+        # Illinois regula falsi, bisecting where it leaves the bracket; the bracket always holds the root.
+        # A station is done when its bracket or step is below 1e-13 rad, its residual is zero, or the
+        # secant lands on an end of the bracket (no progress left at double precision).
         side = np.zeros(Vx.shape)
         x = 0.5 * (lo + hi)
+        prev = np.full(Vx.shape, np.inf)
+        done = np.zeros(Vx.shape, dtype=bool)
         for _ in range(200):
-            x = np.where(fhi != flo, hi - fhi * (hi - lo) / (fhi - flo), 0.5 * (lo + hi))
-            x = np.where((x <= np.minimum(lo, hi)) | (x >= np.maximum(lo, hi)), 0.5 * (lo + hi), x)
+            sec = np.where(fhi != flo, hi - fhi * (hi - lo) / (fhi - flo), 0.5 * (lo + hi))
+            stuck = (sec == lo) | (sec == hi)
+            out = (sec < np.minimum(lo, hi)) | (sec > np.maximum(lo, hi)) | ~np.isfinite(sec)
+            x = np.where(done, x, np.where(out, 0.5 * (lo + hi), sec))
+            done |= stuck & ~out
             fx = f(x)
-            left = np.sign(fx) == np.sign(flo)
+            left = (np.sign(fx) == np.sign(flo)) & ~done
+            right = ~left & ~done
             # The end kept twice in a row has its value halved (Illinois).
             lo, flo, fhi = np.where(left, x, lo), np.where(left, fx, flo), np.where(left & (side == 1), 0.5 * fhi, fhi)
-            hi, fhi, flo = np.where(~left, x, hi), np.where(~left, fx, fhi), np.where(~left & (side == -1), 0.5 * flo, flo)
-            side = np.where(left, 1, -1)
-            if np.all((np.abs(hi - lo) <= 1e-13) | (fx == 0)):
+            hi, fhi, flo = np.where(right, x, hi), np.where(right, fx, fhi), np.where(right & (side == -1), 0.5 * flo, flo)
+            side = np.where(left, 1, np.where(right, -1, side))
+            done |= (np.abs(hi - lo) <= 1e-13) | (np.abs(x - prev) <= 1e-13) | (fx == 0)
+            if np.all(done):
                 break
+            prev = x
         return x
 
     def lump(self, per_length):

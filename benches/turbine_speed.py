@@ -1,0 +1,73 @@
+"""Speed of the turbine co-simulation (`flexblade.turbine`): 60 s at 11.4 m/s (flexible blades, ROSCO in
+the loop, communication step 0.02 s) on one core, the wall time split between the FMU steps (doStep,
+getReal, FMU-state save and restore of the hub iteration), the aerodynamics (`flexblade.aero`), the
+controller and the rest of the master; and the same 60 s with the communication step halved, for the
+mean power and tip deflection it changes.
+
+    .venv/bin/python benches/turbine_speed.py [--t-end 60]
+"""
+
+import argparse
+import collections
+import math
+import pathlib
+import time
+
+import numpy as np
+
+from flexblade import control, turbine
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def timed(spent, key, fn):
+    def wrapper(*a, **k):
+        t = time.perf_counter()
+        try:
+            return fn(*a, **k)
+        finally:
+            spent[key] += time.perf_counter() - t
+    return wrapper
+
+
+def run(t_end, dt):
+    spent = collections.Counter()
+    tur = turbine.Turbine(str(ROOT / "target" / "fmu" / "flexblade.fmu"), turbine.Wind(11.4), t_end, dt=dt)
+    tur.aerodynamics = timed(spent, "aerodynamics", tur.aerodynamics)
+    if tur.controller:
+        tur.controller.step = timed(spent, "controller", tur.controller.step)
+    for b in tur.blades:
+        for name in ("doStep", "getReal", "getFMUstate", "setFMUstate", "freeFMUstate", "setReal"):
+            setattr(b.fmu, name, timed(spent, "FMU", getattr(b.fmu, name)))
+    rows = []
+    start = time.perf_counter()
+    try:
+        tur.run(rows.append)
+    finally:
+        tur.close()
+    wall = time.perf_counter() - start
+    return wall, spent, rows
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--t-end", type=float, default=60.0)
+    a = ap.parse_args()
+    results = {}
+    for dt in (0.02, 0.01):
+        wall, spent, rows = run(a.t_end, dt)
+        last = rows[-int(round(20.0 / dt)):]
+        results[dt] = (np.mean([r["gen_power"] for r in last]), np.mean([r["tip_oop_1"] for r in last]))
+        other = wall - sum(spent.values())
+        print(f"dt = {dt} s: {a.t_end:g} s simulated in {wall:.1f} s wall, {a.t_end / wall:.2f} x real time; "
+              f"hub iterations {np.mean([r['iterations'] for r in rows]):.2f} a step")
+        for k in ("FMU", "aerodynamics", "controller"):
+            print(f"  {k:<13} {spent[k]:7.2f} s  {100 * spent[k] / wall:5.1f} %")
+        print(f"  {'master':<13} {other:7.2f} s  {100 * other / wall:5.1f} %")
+    (p1, d1), (p2, d2) = results[0.02], results[0.01]
+    print(f"halving dt: mean generator power over the last 20 s {p1 / 1e6:.4f} -> {p2 / 1e6:.4f} MW "
+          f"({p2 / p1 - 1:+.2e}), mean tip out-of-plane {d1:.4f} -> {d2:.4f} m ({d2 / d1 - 1:+.2e})")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,460 @@
+"""The NREL 5-MW turbine as a co-simulation (`flexblade.turbine`): three flexblade FMU instances, the
+blade-element momentum aerodynamics of `flexblade.aero` (CCBlade's equations) and ROSCO's compiled
+controller (`flexblade.control`), on a rigid hub and drivetrain that this master integrates.
+
+    python -m flexblade.turbine --wind 11.4 --t-end 180 --out DIR [--shear 0.2] [--wind-file F.csv]
+                                [--fixed-speed RPM --fixed-pitch DEG] [--no-gravity] [--dt 0.02]
+
+Conventions (those of the FMU's coupling interface): x̄1 the shaft axis before tilt, pointing
+downwind; x̄3 up; the rotor turns positively about the shaft axis; wind along +x̄1.
+
+Every communication step h, in this order:
+  1. aerodynamics from the stations' motion at the step's start: the free wind at each station's height
+     (uniform or power-law shear) minus the station's velocity (the aerodynamic damping), resolved in
+     the station's own frame (its axis gives the cone of the deflected blade, its chord reference
+     direction the pitch and the elastic twist), through CCBlade's equations; force and pitching
+     moment per unit length lumped into point loads (`aero.Rotor.lump`) and sent in the station's
+     blade frame (`station_load_frame` = 1), held over the step;
+  2. the controller (once a step, it cannot be rolled back): generator and rotor speed, pitch,
+     hub-height wind in; generator torque and collective pitch out (ROSCO's pitch is positive to
+     feather; the FMU's `pitch` is the opposite rotation about the blade axis, so FMU pitch = −ROSCO
+     pitch, which lowers the angle of attack);
+  3. the hub: (J_hub + N² J_gen + Σ I_b) Ω̇ = −N T_gen + Σ (τ_i + I_b Ω̇*), τ_i the blades' torques
+     on the hub about the shaft axis from a trial step taken with Ω̇*, I_b the blades' rigid inertia
+     (`blade.inertia_x1`) as the interface Jacobian, iterated with FMU-state rollback (secant) until
+     |ΔΩ̇| < 1e-8 |Ω̇| + 1e-9 rad/s² (`flexblade.rotor.hub_step`'s scheme). No aerodynamic term: the air acts through
+     the station loads alone.
+
+The structure: `blade_file` "nrel5mw" (BeamDyn's blade, 16 845 kg; ElastoDyn's with AdjBlMs is 17 740 kg,
+which DISCON.IN's WE_Jtot assumes: the runs use BeamDyn's), hub radius 1.5 m, precone −2.5°, the default
+reduced model with its modes built at the run's initial rotor speed (`modes_omega`), stiffness-
+proportional damping 0.0022 s (BeamDyn's flap and torsion coefficient; the FMU has one coefficient, so
+edgewise, 0.0014 s in BeamDyn, is over-damped by 57 %), hub inertia 115 926 kg m², generator 534.116
+kg m² through the gearbox ratio 97, generator efficiency 94.4 %; shaft tilt 5° (rotor end raised) through
+the hub pose `hub.theta2` = +5°, hub height 90 m, gravity 9.81 m/s² down. Tower and nacelle rigid.
+The aerodynamic centre's offsets from the pitch axis in the AeroDyn file (BlCrvAC, BlSwpAC, up to 0.57 m)
+are neglected: the loads act on the pitch axis.
+"""
+
+import argparse
+import csv
+import math
+import pathlib
+import shutil
+import sys
+import tempfile
+import time
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+from . import aero, control
+from .fmi import set_values
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+J_HUB, J_GEN, GEAR, GEN_EFF = 115926.0, 534.116, 97.0, 0.944
+HUB_RADIUS, PRECONE, TILT, HUB_HEIGHT = 1.5, math.radians(-2.5), math.radians(5.0), 90.0
+RATED_SPEED, RATED_POWER = 12.1 * math.pi / 30, 5e6
+DAMPING = 0.0022
+# The hub iteration's tolerance on Ω̇: relative, plus an absolute floor of 1e-9 rad/s² (Ω moves by 2e-11
+# rad/s in a step of 0.02 s), far above the round-off of the blades' torques (~1e-12 rad/s² here).
+HUB_TOL, HUB_TOL_ABS = 1e-8, 1e-9
+BLADE_READS = ["root.F1", "root.F2", "root.F3", "root.M1", "root.M2", "root.M3", "root.M_flap", "root.M_edge",
+               "rotor.speed", "rotor.azimuth", "blade.inertia_x1", "tip.x1", "tip.x2", "tip.x3"]
+STATION = ["x1", "x2", "x3", "v1", "v2", "v3"] + [f"dcm{r}{c}" for r in (1, 2, 3) for c in (1, 2, 3)] + ["omega1", "omega2", "omega3"]
+COLUMNS = ["time", "wind", "rotor_speed", "azimuth", "pitch", "gen_torque", "gen_power", "aero_power", "thrust"] + [
+    f"{q}_{k}" for q in ("tip_oop", "tip_ip", "root_M_flap", "root_M_edge") for k in (1, 2, 3)] + ["aero_torque", "iterations"]
+
+
+class TurbineError(RuntimeError):
+    """A run that cannot go on: the message names the time and the cause."""
+
+
+def rot(axis, angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return {0: np.array([[1, 0, 0], [0, c, -s], [0, s, c]]), 1: np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]),
+            2: np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])}[axis]
+
+
+class Wind:
+    """Free wind along +x̄1: steady `speed` or a time series (time, wind), power-law shear about the
+    hub height."""
+
+    def __init__(self, speed=None, shear=0.0, file=None):
+        self.shear = shear
+        if file is not None:
+            data = np.genfromtxt(file, delimiter=",", names=True)
+            if data.dtype.names is None or not {"time", "wind"} <= set(data.dtype.names):
+                raise TurbineError(f"{file}: needs the columns time,wind")
+            self.t, self.u = np.atleast_1d(data["time"]), np.atleast_1d(data["wind"])
+        else:
+            self.t, self.u = np.array([0.0]), np.array([float(speed)])
+
+    def hub(self, t):
+        return float(np.interp(t, self.t, self.u))
+
+    def at(self, t, height):
+        return self.hub(t) * (np.maximum(height, 1e-3) / HUB_HEIGHT) ** self.shear
+
+
+class Blade:
+    """One FMU instance reading its root loads, tip and every station's motion each step."""
+
+    def __init__(self, md, unzipdir, name, params, n_stations):
+        self.vars = {v.name: v for v in md.modelVariables}
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        set_values(self.fmu, self.vars, params)
+        self.fmu.exitInitializationMode()
+        self.n = n_stations
+        names = BLADE_READS + [f"station[{i + 1}].{q}" for i in range(n_stations) for q in STATION]
+        self.vr = [self.vars[n].valueReference for n in names]
+        self.load_vr = [self.vars[f"{w}[{i + 1}].x{c}"].valueReference for w in ("F_station", "M_station")
+                        for i in range(n_stations) for c in (1, 2, 3)]
+        self.pitch_vr = [self.vars["pitch"].valueReference]
+        self.speed_vr = [self.vars["rotor_speed_in"].valueReference]
+
+    def read(self):
+        v = np.array(self.fmu.getReal(self.vr))
+        head = dict(zip(BLADE_READS, v[:len(BLADE_READS)]))
+        st = v[len(BLADE_READS):].reshape(self.n, len(STATION))
+        head["x"], head["v"] = st[:, 0:3], st[:, 3:6]
+        head["R"] = st[:, 6:15].reshape(self.n, 3, 3).transpose(0, 2, 1)  # R = dcmᵀ
+        head["w"] = st[:, 15:18]
+        return head
+
+    def set_loads(self, f_blade, m_blade):
+        self.fmu.setReal(self.load_vr, list(np.concatenate([f_blade.ravel(), m_blade.ravel()])))
+
+    def free(self):
+        try:
+            self.fmu.terminate()
+        finally:
+            self.fmu.freeInstance()
+
+
+def write_stiff_blade(src_folder, dst_folder, factor=1e4):
+    """Copies the NREL 5-MW BeamDyn deck (primary and blade file) from `src_folder` into `dst_folder`
+    with every station's 6x6 stiffness matrix multiplied by `factor` (the "rigid" blades of the
+    checks); returns the primary file's path."""
+    src, dst = pathlib.Path(src_folder), pathlib.Path(dst_folder)
+    dst.mkdir(parents=True, exist_ok=True)
+    primary = "NRELOffshrBsline5MW_BeamDyn.dat"
+    shutil.copy2(src / primary, dst / primary)
+    lines = (src / "NRELOffshrBsline5MW_BeamDyn_Blade.dat").read_text().splitlines()
+    start = next(i for i, ln in enumerate(lines) if "Distributed Properties" in ln) + 1
+    out, stiffness_rows = lines[:start], 0
+    for ln in lines[start:]:
+        fields = ln.split()
+        if len(fields) == 1:
+            stiffness_rows = 6  # a station's eta: its stiffness matrix follows, then its mass matrix
+        elif len(fields) == 6 and stiffness_rows > 0:
+            ln = "   " + "  ".join(f"{float(v) * factor:.6E}" for v in fields)
+            stiffness_rows -= 1
+        out.append(ln)
+    (dst / "NRELOffshrBsline5MW_BeamDyn_Blade.dat").write_text("\n".join(out) + "\n")
+    return dst / primary
+
+
+def steady_start(rotor, wind, params):
+    """Rotor speed (rad/s) and pitch (rad, ROSCO's sense) of the steady operating point for the wind at
+    hub height: below rated λ_opt U / R capped at the rated speed, pitch 0; above, the pitch at which the
+    rigid rotor's aerodynamic power is the rated electrical power / efficiency at the rated speed."""
+    U = wind.hub(0.0)
+    R = params["WE_BladeRadius"]
+    om = min(params["VS_TSRopt"] * U / R, RATED_SPEED)
+    geo = dict(precone=-PRECONE, tilt=TILT, shear=wind.shear, hub_height=HUB_HEIGHT)
+    target = params["VS_RtPwr"] / params["VS_GenEff"]
+    if om < RATED_SPEED or aero.evaluate(rotor, U, om, 0.0, **geo)[2] <= target:
+        return om, 0.0
+    lo, hi = 0.0, math.radians(30)
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if aero.evaluate(rotor, U, om, mid, **geo)[2] > target:
+            lo = mid
+        else:
+            hi = mid
+    return om, 0.5 * (lo + hi)
+
+
+class Turbine:
+    """A configured run; `run()` steps it to `t_end`, writing rows through `on_row`."""
+
+    def __init__(self, fmu, wind, t_end, dt=0.02, fixed_speed=None, fixed_pitch=None, gravity=True, tilt=True,
+                 motion_in_inflow=True, rigid=False, folder=None, extra=None, examples=None):
+        lib, ex = control.rosco_paths()
+        self.examples = pathlib.Path(examples or ex)
+        self.rotor = aero.Rotor.nrel5mw(self.examples, hub_radius=HUB_RADIUS)
+        self.wind, self.t_end, self.dt = wind, t_end, dt
+        self.fixed_speed, self.fixed_pitch = fixed_speed, fixed_pitch
+        self.tilt = TILT if tilt else 0.0
+        self.motion_in_inflow = motion_in_inflow
+        self.folder = pathlib.Path(folder or tempfile.mkdtemp(prefix="turbine-"))
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.discon = control.run_copy_of_discon(self.examples / "DISCON.IN", self.folder)
+        self.params = control.discon_params(self.discon)
+        om0, pitch0 = steady_start(self.rotor, wind, self.params)
+        self.omega = fixed_speed if fixed_speed is not None else om0
+        self.pitch = fixed_pitch if fixed_pitch is not None else pitch0
+        self.controller = None if fixed_speed is not None else control.Rosco(self.discon, dt, self.folder, pitch0=self.pitch)
+        self.gen_torque = aero.evaluate(self.rotor, wind.hub(0.0), self.omega, self.pitch, precone=-PRECONE, tilt=self.tilt,
+                                        shear=wind.shear, hub_height=HUB_HEIGHT)[1] / GEAR
+        md = read_model_description(fmu, validate=False)
+        self.unzipdir = tempfile.mkdtemp(prefix="turbine-fmu-")
+        extract(fmu, unzipdir=self.unzipdir)
+        radii = self.rotor.r - HUB_RADIUS
+        blade_file = "nrel5mw"
+        if rigid:
+            blade_file = str(write_stiff_blade(pathlib.Path(self.unzipdir) / "resources" / "nrel5mw", self.folder / "stiff_blade"))
+        self.hub_r = rot(1, self.tilt)
+        self.axis = self.hub_r @ np.array([1.0, 0.0, 0.0])
+        self.blades = []
+        for k in range(3):
+            p = {"blade_file": blade_file, "root_joint": 3, "scene_load": False, "azimuth0": 2 * math.pi * k / 3,
+                 "rotor_speed0": self.omega, "rotor_speed_in": self.omega, "modes_omega": self.omega,
+                 "hub_radius": HUB_RADIUS, "precone": PRECONE, "damping_ratio": DAMPING / 2, "damping_omega": 1.0,
+                 "gravity.x3": -9.81 if gravity else 0.0, "load_stations": ", ".join(f"{r:.6f}" for r in radii),
+                 "station_load_frame": 1, "hub.theta2": self.tilt, "hub.x3": HUB_HEIGHT, "pitch": -self.pitch,
+                 "dt": dt}
+            p.update(extra or {})
+            self.blades.append(Blade(md, self.unzipdir, f"blade{k + 1}", p, len(radii)))
+        self.reads = [b.read() for b in self.blades]
+        self.phi = None
+        self.t = 0.0
+        self.acc = 0.0
+        self.length = 61.5
+
+    def close(self):
+        for b in self.blades:
+            b.free()
+        if self.controller:
+            self.controller.close()
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+    def aerodynamics(self, t):
+        """Point loads (blade-frame components) of every station from its motion now, and the
+        fixed-frame loads, for the power and thrust: (F_blade, M_blade, F_fixed, M_fixed), each
+        (3 blades, n, 3)."""
+        x = np.stack([r["x"] for r in self.reads])
+        v = np.stack([r["v"] for r in self.reads])
+        R = np.stack([r["R"] for r in self.reads])
+        if not self.motion_in_inflow:
+            hub = np.array([0.0, 0.0, HUB_HEIGHT])
+            v = np.cross(self.omega * self.axis, x - hub)
+        a = R[..., :, 2]
+        c = R[..., :, 1]
+        xb = self.axis - np.sum(self.axis * a, axis=-1, keepdims=True) * a
+        xb /= np.linalg.norm(xb, axis=-1, keepdims=True)
+        yb = np.cross(a, xb)
+        W = -v
+        W[..., 0] += self.wind.at(t, x[..., 2])
+        Vx, Vy = np.sum(W * xb, axis=-1), np.sum(W * yb, axis=-1)
+        theta = np.arctan2(np.sum(c * xb, axis=-1), np.sum(c * yb, axis=-1))
+        loads = self.rotor.solve(Vx, Vy, 0.0, twist=self.rotor.twist + theta, phi0=self.phi)
+        self.phi = loads["phi"]
+        Np, Tp, Mp = (self.rotor.lump(loads[k]) for k in ("Np", "Tp", "Mp"))
+        F = Np[..., None] * xb - Tp[..., None] * yb
+        M = Mp[..., None] * a
+        Fb = np.einsum("bsji,bsj->bsi", R, F)
+        Mb = np.einsum("bsji,bsj->bsi", R, M)
+        self.last_inflow = (Vx, Vy)
+        return Fb, Mb, F, M
+
+    def hub_torque(self, r):
+        arm = self.hub_r @ rot(0, r["rotor.azimuth"]) @ rot(1, PRECONE) @ np.array([0.0, 0.0, HUB_RADIUS])
+        F = np.array([r["root.F1"], r["root.F2"], r["root.F3"]])
+        M = np.array([r["root.M1"], r["root.M2"], r["root.M3"]])
+        return float(self.axis @ (M + np.cross(arm, F)))
+
+    def _take(self, acc):
+        for b in self.blades:
+            b.fmu.setReal(b.speed_vr, [self.omega + self.dt * acc])
+            b.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=self.dt)
+        return [b.read() for b in self.blades]
+
+    def _update(self, reads, acc):
+        inertia = [r["blade.inertia_x1"] for r in reads]
+        j = J_HUB + GEAR ** 2 * J_GEN + sum(inertia)
+        return (-GEAR * self.gen_torque + sum(self.hub_torque(r) + ib * acc for r, ib in zip(reads, inertia))) / j
+
+    def step(self):
+        """One communication step; returns the row of outputs at its end."""
+        t, h = self.t, self.dt
+        Fb, Mb, F, M = self.aerodynamics(t)
+        for b, fb, mb in zip(self.blades, Fb, Mb):
+            b.set_loads(fb, mb)
+        if self.controller:
+            self.gen_torque, cmd = self.controller.step(t, GEAR * self.omega, self.omega, self.pitch, self.gen_torque,
+                                                        self.wind.hub(t), GEN_EFF)
+            self.pitch = cmd
+        for b in self.blades:
+            b.fmu.setReal(b.pitch_vr, [-self.pitch])
+        iterations = 1
+        if self.fixed_speed is not None:
+            acc = 0.0
+            self.reads = self._take(0.0)
+        else:
+            states = [b.fmu.getFMUstate() for b in self.blades]
+            try:
+                acc, prev = self._update(self.reads, self.acc), None
+                for iterations in range(1, 31):
+                    reads = self._take(acc)
+                    res = self._update(reads, acc) - acc
+                    if abs(res) < HUB_TOL * abs(acc) + HUB_TOL_ABS:
+                        break
+                    for b, st in zip(self.blades, states):
+                        b.fmu.setFMUstate(st)
+                    nxt = acc + res if prev is None or res == prev[1] else acc - res * (acc - prev[0]) / (res - prev[1])
+                    prev, acc = (acc, res), nxt
+                else:
+                    raise TurbineError(f"t = {t + h:g} s: the hub equation did not converge in 30 iterations (residual {res:.3e} rad/s²)")
+            finally:
+                for b, st in zip(self.blades, states):
+                    b.fmu.freeFMUstate(st)
+            self.reads = reads
+        self.t, self.omega, self.acc = t + h, self.omega + h * acc, acc
+        # Power and thrust of the loads held over the step, at its end.
+        v = np.stack([r["v"] for r in self.reads])
+        w = np.stack([r["w"] for r in self.reads])
+        Rn = np.stack([r["R"] for r in self.reads])
+        Fn, Mn = np.einsum("bsij,bsj->bsi", Rn, Fb), np.einsum("bsij,bsj->bsi", Rn, Mb)
+        row = {"time": self.t, "wind": self.wind.hub(self.t), "rotor_speed": self.omega,
+               "azimuth": self.reads[0]["rotor.azimuth"], "pitch": self.pitch, "gen_torque": self.gen_torque,
+               "gen_power": GEN_EFF * self.gen_torque * GEAR * self.omega,
+               "aero_power": float(np.sum(Fn * v) + np.sum(Mn * w)), "thrust": float(np.sum(Fn @ self.axis)),
+               # The station forces' moment about the shaft axis (CCBlade's Q; the pitching moments left out).
+               "aero_torque": float(np.sum(np.cross(np.stack([r["x"] for r in self.reads]) - np.array([0.0, 0.0, HUB_HEIGHT]), Fn) @ self.axis)),
+               "iterations": iterations}
+        for k, r in enumerate(self.reads):
+            tip = np.array([r["tip.x1"], r["tip.x2"], r["tip.x3"]])
+            hub = np.array([0.0, 0.0, HUB_HEIGHT])
+            tip0 = hub + self.hub_r @ rot(0, r["rotor.azimuth"]) @ rot(1, PRECONE) @ np.array([0.0, 0.0, HUB_RADIUS + self.length])
+            along = np.cross(self.axis, tip0 - hub)
+            row[f"tip_oop_{k + 1}"] = float((tip - tip0) @ self.axis)
+            row[f"tip_ip_{k + 1}"] = float((tip - tip0) @ along / np.linalg.norm(along))
+            row[f"root_M_flap_{k + 1}"] = r["root.M_flap"]
+            row[f"root_M_edge_{k + 1}"] = r["root.M_edge"]
+        return row
+
+    def run(self, on_row, progress=False):
+        n = int(round(self.t_end / self.dt))
+        bar = None
+        if progress:
+            from tqdm import tqdm
+            bar = tqdm(total=n, unit="step", desc="turbine")
+        try:
+            for _ in range(n):
+                try:
+                    row = self.step()
+                except control.ControllerError as e:
+                    raise TurbineError(f"t = {self.t + self.dt:g} s: controller: {e}") from e
+                except Exception as e:  # an FMU refusing a step (fmpy raises on fmi2Error/fmi2Discard)
+                    if isinstance(e, TurbineError):
+                        raise
+                    raise TurbineError(f"t = {self.t + self.dt:g} s: FMU step failed: {e}") from e
+                on_row(row)
+                if bar:
+                    bar.update()
+        finally:
+            if bar:
+                bar.close()
+
+
+def simulate(fmu, wind, t_end, out=None, progress=False, **kw):
+    """Runs a turbine; returns the rows (dicts). With `out`, writes out/turbine.csv row by row (complete
+    up to a failure, which is raised as TurbineError afterwards)."""
+    rows = []
+    tur = Turbine(fmu, wind, t_end, folder=out, **kw)
+    writer, fh = None, None
+    if out is not None:
+        fh = open(pathlib.Path(out) / "turbine.csv", "w", newline="")
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+        writer.writeheader()
+
+    def on_row(row):
+        rows.append(row)
+        if writer:
+            writer.writerow(row)
+    try:
+        tur.run(on_row, progress=progress)
+    finally:
+        tur.close()
+        if fh:
+            fh.close()
+    return rows
+
+
+def plot(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    t = np.array([r["time"] for r in rows])
+    col = lambda k: np.array([r[k] for r in rows])  # noqa: E731
+    fig, ax = plt.subplots(5, 1, figsize=(9, 12), sharex=True)
+    ax[0].plot(t, col("wind")); ax[0].set_ylabel("wind, m/s")
+    ax[1].plot(t, col("rotor_speed") * 30 / math.pi); ax[1].set_ylabel("rotor speed, rpm")
+    ax[2].plot(t, np.degrees(col("pitch"))); ax[2].set_ylabel("pitch, deg")
+    ax[3].plot(t, col("gen_power") / 1e6, label="generator"); ax[3].plot(t, col("aero_power") / 1e6, label="aerodynamic")
+    ax[3].set_ylabel("power, MW"); ax[3].legend()
+    for k in (1, 2, 3):
+        ax[4].plot(t, col(f"tip_oop_{k}"), label=f"blade {k}")
+    ax[4].set_ylabel("tip out of plane, m"); ax[4].set_xlabel("t, s"); ax[4].legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m flexblade.turbine", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--wind", type=float, default=11.4, help="steady hub-height wind, m/s (default 11.4)")
+    ap.add_argument("--wind-file", help="CSV with columns time,wind (m/s) instead of --wind")
+    ap.add_argument("--shear", type=float, default=0.0, help="power-law shear exponent (default 0)")
+    ap.add_argument("--t-end", type=float, default=180.0, help="end time, s (default 180)")
+    ap.add_argument("--dt", type=float, default=0.02, help="communication step, s (default 0.02)")
+    ap.add_argument("--out", required=True, help="output folder: turbine.csv, turbine.png")
+    ap.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "flexblade.fmu"))
+    ap.add_argument("--fixed-speed", type=float, help="rotor speed, rpm (controller off)")
+    ap.add_argument("--fixed-pitch", type=float, default=0.0, help="pitch, deg, ROSCO's sense (with --fixed-speed)")
+    ap.add_argument("--no-gravity", action="store_true")
+    ap.add_argument("--rigid", action="store_true", help="blades 1e4 times stiffer (the checks' rigid rotor)")
+    ap.add_argument("--set", nargs="*", default=[], metavar="name=value", help="more FMU parameters of every blade")
+    a = ap.parse_args(argv)
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    wind = Wind(a.wind, a.shear, a.wind_file)
+    kw = {"dt": a.dt, "gravity": not a.no_gravity, "rigid": a.rigid, "progress": sys.stderr.isatty()}
+    extra = {}
+    for item in a.set:
+        name, _, value = item.partition("=")
+        for conv in (int, float):
+            try:
+                value = conv(value)
+                break
+            except ValueError:
+                pass
+        extra[name] = value
+    kw["extra"] = extra
+    if a.fixed_speed is not None:
+        kw.update(fixed_speed=a.fixed_speed * math.pi / 30, fixed_pitch=math.radians(a.fixed_pitch))
+    start = time.time()
+    rows = []
+    try:
+        rows = simulate(a.fmu, wind, a.t_end, out=out, **kw)
+    except (TurbineError, aero.InputError, control.ControllerError) as e:
+        print(f"flexblade.turbine: {e}; {out / 'turbine.csv'} holds the run up to there", file=sys.stderr)
+        return 1
+    finally:
+        if rows:
+            plot(rows, out / "turbine.png")
+    last = rows[-1]
+    print(f"{a.t_end:g} s in {time.time() - start:.1f} s: rotor {last['rotor_speed'] * 30 / math.pi:.3f} rpm, pitch "
+          f"{math.degrees(last['pitch']):.2f} deg, generator {last['gen_power'] / 1e6:.3f} MW; {out / 'turbine.csv'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

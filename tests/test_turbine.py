@@ -1,0 +1,128 @@
+"""The NREL 5-MW turbine co-simulation (`flexblade.turbine`: three blade FMUs, `flexblade.aero`, ROSCO) against
+what others computed, in short runs (the closed-loop runs over minutes are in benches/turbine_checks.py):
+rigid blades at fixed speed and pitch against CCBlade, the pitch sign, the symmetry of the three blades,
+the gravity phases, a short closed-loop run at rated, and the failures."""
+
+import math
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from flexblade import turbine
+from test_aero import EXAMPLES, cc_rotor
+
+RATED = 12.1 * math.pi / 30
+
+
+def run(fmu_path, wind, t_end, **kw):
+    tur = turbine.Turbine(fmu_path, wind, t_end, **kw)
+    rows = []
+    try:
+        tur.run(rows.append)
+    finally:
+        tur.close()
+    return tur, rows
+
+
+def last_revolution(rows, omega, dt=0.02):
+    n = int(round(2 * math.pi / omega / dt))
+    return rows[-n:]
+
+
+@pytest.fixture(scope="module")
+def ccblade():
+    from wisdem.ccblade import ccblade
+    return ccblade
+
+
+def test_rigid_rotor_at_fixed_speed_and_pitch_matches_ccblade(fmu_path, ccblade):
+    """Blades 1e4 times stiffer, 12.1 rpm, pitch 0, 11.4 m/s with shear 0.2, shaft tilt 5° and precone
+    2.5° upwind, no gravity: thrust and aerodynamic torque over the last whole revolution of 6 s against
+    CCBlade's `evaluate` at the same wind, speed, pitch, tilt, precone and shear, within 0.5 %."""
+    tur, rows = run(fmu_path, turbine.Wind(11.4, shear=0.2), 6.0, fixed_speed=RATED, fixed_pitch=0.0, gravity=False, rigid=True)
+    rev = last_revolution(rows, RATED)
+    T, Q = np.mean([r["thrust"] for r in rev]), np.mean([r["aero_torque"] for r in rev])
+    cc = cc_rotor(ccblade, tur.rotor, precone=-turbine.PRECONE, tilt=turbine.TILT, shear=0.2)
+    want = cc.evaluate([11.4], [12.1], [0.0])[0]
+    assert T == pytest.approx(want["T"][0], rel=5e-3)
+    assert Q == pytest.approx(want["Q"][0], rel=5e-3)
+    # The rigid blades do not deflect (less than 1 mm at the tip).
+    assert max(abs(r["tip_oop_1"]) for r in rev) < 1e-3
+
+
+def test_positive_rosco_pitch_lowers_the_aerodynamic_torque(fmu_path):
+    """+1° of ROSCO pitch (towards feather) at 14 m/s lowers the aerodynamic torque: the FMU's pitch is
+    the opposite rotation about the blade axis."""
+    torque = []
+    for pitch in (8.0, 9.0):
+        _, rows = run(fmu_path, turbine.Wind(14.0), 1.0, fixed_speed=RATED, fixed_pitch=math.radians(pitch),
+                      gravity=False, rigid=True)
+        torque.append(np.mean([r["aero_torque"] for r in rows[-10:]]))
+    assert torque[1] < 0.95 * torque[0], torque
+
+
+def test_three_blades_agree_without_gravity_tilt_and_shear(fmu_path):
+    """Flexible blades at fixed speed, no gravity, tilt or shear: the three root moments agree to 1e-6
+    (of their size) at every step, the transient included; with gravity (rigid blades), the root edge
+    moments' once-per-revolution parts are 120° apart (within 2°)."""
+    _, rows = run(fmu_path, turbine.Wind(11.4), 2.0, fixed_speed=RATED, fixed_pitch=0.0, gravity=False, tilt=False)
+    for q in ("root_M_flap", "root_M_edge"):
+        a = np.array([[r[f"{q}_{k}"] for k in (1, 2, 3)] for r in rows])
+        scale = np.abs(a).max()
+        assert np.abs(a - a[:, :1]).max() <= 1e-6 * scale, q
+    _, rows = run(fmu_path, turbine.Wind(11.4), 6.0, fixed_speed=RATED, fixed_pitch=0.0, rigid=True)
+    rev = last_revolution(rows, RATED)
+    t = np.array([r["time"] for r in rev])
+    phases = []
+    for k in (1, 2, 3):
+        m = np.array([r[f"root_M_edge_{k}"] for r in rev])
+        c = np.sum((m - m.mean()) * np.exp(-1j * RATED * t))
+        phases.append(np.angle(c))
+    for k in (1, 2):
+        d = math.degrees((phases[k] - phases[0]) % (2 * math.pi))
+        assert abs(d - 120.0 * k) < 2.0 or abs(d - (360.0 - 120.0 * k)) < 2.0, (k, d)
+
+
+def test_closed_loop_at_16_m_s_finds_the_rated_point(fmu_path):
+    """ROSCO in the loop at 16 m/s on rigid blades, started at the steady point: over the last 10 s of 30 s
+    the mean pitch within 0.5° of the pitch at which the rigid rotor (CCBlade's equations,
+    `turbine.steady_start`) gives 5 MW / 0.944 at 12.1 rpm (measured 11.964° against 11.948°), the rotor
+    speed within 1 % of 12.1 rpm, the generator power within 1 % of 5 MW, and the aerodynamic power equal
+    to the generator power over the efficiency within 0.5 % (the drivetrain's steady energy balance)."""
+    tur, rows = run(fmu_path, turbine.Wind(16.0), 30.0, rigid=True)
+    last = rows[-500:]
+    mean = lambda k: np.mean([r[k] for r in last])  # noqa: E731
+    assert abs(math.degrees(mean("pitch") - rows[0]["pitch"])) < 0.5, (mean("pitch"), rows[0]["pitch"])
+    assert mean("rotor_speed") == pytest.approx(RATED, rel=1e-2)
+    assert mean("gen_power") == pytest.approx(5e6, rel=1e-2)
+    assert mean("aero_power") == pytest.approx(mean("gen_power") / turbine.GEN_EFF, rel=5e-3)
+    assert 1 <= np.mean([r["iterations"] for r in rows]) <= 6
+
+
+def test_a_failing_fmu_step_ends_the_run_with_time_and_cause(fmu_path, tmp_path):
+    """The FMU refusing a step (Newton capped at one iteration) ends the run: TurbineError naming the
+    time and the FMU; through the command line, exit status 1, the message on stderr and the CSV
+    written up to the failure (its header here, the first step failing)."""
+    with pytest.raises(turbine.TurbineError) as e:
+        run(fmu_path, turbine.Wind(11.4), 1.0, extra={"max_iterations": 1})
+    assert "t = 0.02 s" in str(e.value) and "FMU" in str(e.value), str(e.value)
+    out = tmp_path / "cli"
+    r = subprocess.run([sys.executable, "-m", "flexblade.turbine", "--wind", "11.4", "--t-end", "0.1", "--out", str(out),
+                        "--fmu", fmu_path, "--set", "max_iterations=1"], capture_output=True, text=True)
+    assert r.returncode == 1 and "t = 0.02 s" in r.stderr and "FMU" in r.stderr, r.stderr
+    assert (out / "turbine.csv").read_text().splitlines()[0].startswith("time,wind,rotor_speed")
+
+
+def test_a_failing_controller_ends_the_run(fmu_path, tmp_path):
+    """A DISCON.IN that ROSCO refuses (VS_ControlMode 9) ends the run at the first step with ROSCO's own
+    message (its fail flag is checked after every call)."""
+    examples = tmp_path / "NREL-5MW"
+    shutil.copytree(EXAMPLES, examples)
+    d = examples / "DISCON.IN"
+    d.write_text(d.read_text().replace("2                   ! VS_ControlMode", "9                   ! VS_ControlMode"))
+    with pytest.raises(turbine.TurbineError) as e:
+        run(fmu_path, turbine.Wind(11.4), 1.0, examples=examples)
+    assert "controller" in str(e.value) and "ROSCO" in str(e.value), str(e.value)

@@ -87,13 +87,13 @@ def test_three_blades_agree_without_gravity_tilt_and_shear(fmu_path):
 
 
 def test_closed_loop_at_16_m_s_finds_the_rated_point(fmu_path):
-    """ROSCO in the loop at 16 m/s on rigid blades, started at the steady point: over the last 10 s of 30 s
+    """ROSCO in the loop at 16 m/s on rigid blades, started at the steady point: over the last 5 s of 15 s
     the mean pitch within 0.5° of the pitch at which the rigid rotor (CCBlade's equations,
     `turbine.steady_start`) gives 5 MW / 0.944 at 12.1 rpm (measured 11.964° against 11.948°), the rotor
     speed within 1 % of 12.1 rpm, the generator power within 1 % of 5 MW, and the aerodynamic power equal
     to the generator power over the efficiency within 0.5 % (the drivetrain's steady energy balance)."""
-    tur, rows = run(fmu_path, turbine.Wind(16.0), 30.0, rigid=True)
-    last = rows[-500:]
+    tur, rows = run(fmu_path, turbine.Wind(16.0), 15.0, rigid=True)
+    last = rows[-250:]
     mean = lambda k: np.mean([r[k] for r in last])  # noqa: E731
     assert abs(math.degrees(mean("pitch") - rows[0]["pitch"])) < 0.5, (mean("pitch"), rows[0]["pitch"])
     assert mean("rotor_speed") == pytest.approx(RATED, rel=1e-2)

@@ -28,9 +28,9 @@ READ = ["root.F1", "root.F2", "root.F3", "root.M1", "root.M2", "root.M3", "root.
 
 
 class Blade:
-    """One FMU instance: set/get by name."""
+    """One FMU instance: set/get by name; `read()` returns the outputs `reads` by name."""
 
-    def __init__(self, md, unzipdir, name, params):
+    def __init__(self, md, unzipdir, name, params, reads=READ):
         self.vars = {v.name: v for v in md.modelVariables}
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
                              instanceName=name)
@@ -39,13 +39,14 @@ class Blade:
         self.fmu.enterInitializationMode()
         self.set(params)
         self.fmu.exitInitializationMode()
-        self.vr = [self.vars[n].valueReference for n in READ]
+        self.reads = list(reads)
+        self.vr = [self.vars[n].valueReference for n in self.reads]
 
     def set(self, values):
         set_values(self.fmu, self.vars, values)
 
     def read(self):
-        return dict(zip(READ, self.fmu.getReal(self.vr)))
+        return dict(zip(self.reads, self.fmu.getReal(self.vr)))
 
     def free(self):
         self.fmu.terminate()
@@ -85,25 +86,31 @@ def hub_step(insts, t, dt, om, acc_prev, reads, inertia, j_hub, k_gen, h, iterat
     acc = update(reads, inertia, j_hub, k_gen, om, dt, acc_prev, h)
     if not iterate:
         return acc, take(acc), 1
-    states = [b.fmu.getFMUstate() for b in insts]
+    return iterate_hub([b.fmu for b in insts], take, lambda r, a: update(r, inertia, j_hub, k_gen, om, dt, a, h), acc,
+                       lambda res, a: abs(res) < tol * (abs(a) + 1e-4), t)
+
+
+def iterate_hub(fmus, take, fixed_point, acc, converged, t):
+    """The hub iteration with rollback: the FMUs' states are saved, `take(acc)` steps them with a trial
+    hub acceleration and returns their reads, `fixed_point(reads, acc)` is the update F(acc), the FMUs
+    are rolled back, and the secant method on F(acc) − acc repeats until `converged(residual, acc)`.
+    Returns (acc, reads, iterations); RuntimeError after 30."""
+    states = [f.getFMUstate() for f in fmus]
     try:
         prev = None
         for k in range(1, 31):
-            new_reads = take(acc)
-            res = update(new_reads, inertia, j_hub, k_gen, om, dt, acc, h) - acc
-            if abs(res) < tol * (abs(acc) + 1e-4):
-                return acc, new_reads, k
-            for b, st in zip(insts, states):
-                b.fmu.setFMUstate(st)
-            if prev is None or res == prev[1]:
-                nxt = acc + res
-            else:
-                nxt = acc - res * (acc - prev[0]) / (res - prev[1])
+            reads = take(acc)
+            res = fixed_point(reads, acc) - acc
+            if converged(res, acc):
+                return acc, reads, k
+            for f, st in zip(fmus, states):
+                f.setFMUstate(st)
+            nxt = acc + res if prev is None or res == prev[1] else acc - res * (acc - prev[0]) / (res - prev[1])
             prev, acc = (acc, res), nxt
         raise RuntimeError(f"the hub equation did not converge in 30 iterations at t = {t:g} s (residual {res:.3e} rad/s²)")
     finally:
-        for b, st in zip(insts, states):
-            b.fmu.freeFMUstate(st)
+        for f, st in zip(fmus, states):
+            f.freeFMUstate(st)
 
 
 def run_rotor(fmu, stop, dt, j_hub=0.0, k_gen=0.0, omega0=0.0, params=None, blades=3, prescribed=None,

@@ -47,10 +47,8 @@ import time
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 
-from . import aero, control
-from .fmi import set_values
+from . import aero, control, rotor
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 J_HUB, J_GEN, GEAR, GEN_EFF = 115926.0, 534.116, 97.0, 0.944
@@ -98,21 +96,13 @@ class Wind:
         return self.hub(t) * (np.maximum(height, 1e-3) / HUB_HEIGHT) ** self.shear
 
 
-class Blade:
+class Blade(rotor.Blade):
     """One FMU instance reading its root loads, tip and every station's motion each step."""
 
     def __init__(self, md, unzipdir, name, params, n_stations):
-        self.vars = {v.name: v for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=name)
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        set_values(self.fmu, self.vars, params)
-        self.fmu.exitInitializationMode()
+        super().__init__(md, unzipdir, name, params,
+                         BLADE_READS + [f"station[{i + 1}].{q}" for i in range(n_stations) for q in STATION])
         self.n = n_stations
-        names = BLADE_READS + [f"station[{i + 1}].{q}" for i in range(n_stations) for q in STATION]
-        self.vr = [self.vars[n].valueReference for n in names]
         self.load_vr = [self.vars[f"{w}[{i + 1}].x{c}"].valueReference for w in ("F_station", "M_station")
                         for i in range(n_stations) for c in (1, 2, 3)]
         self.pitch_vr = [self.vars["pitch"].valueReference]
@@ -129,12 +119,6 @@ class Blade:
 
     def set_loads(self, f_blade, m_blade):
         self.fmu.setReal(self.load_vr, list(np.concatenate([f_blade.ravel(), m_blade.ravel()])))
-
-    def free(self):
-        try:
-            self.fmu.terminate()
-        finally:
-            self.fmu.freeInstance()
 
 
 def write_stiff_blade(src_folder, dst_folder, factor=1e4):
@@ -298,23 +282,12 @@ class Turbine:
             acc = 0.0
             self.reads = self._take(0.0)
         else:
-            states = [b.fmu.getFMUstate() for b in self.blades]
             try:
-                acc, prev = self._update(self.reads, self.acc), None
-                for iterations in range(1, 31):
-                    reads = self._take(acc)
-                    res = self._update(reads, acc) - acc
-                    if abs(res) < HUB_TOL * abs(acc) + HUB_TOL_ABS:
-                        break
-                    for b, st in zip(self.blades, states):
-                        b.fmu.setFMUstate(st)
-                    nxt = acc + res if prev is None or res == prev[1] else acc - res * (acc - prev[0]) / (res - prev[1])
-                    prev, acc = (acc, res), nxt
-                else:
-                    raise TurbineError(f"t = {t + h:g} s: the hub equation did not converge in 30 iterations (residual {res:.3e} rad/s²)")
-            finally:
-                for b, st in zip(self.blades, states):
-                    b.fmu.freeFMUstate(st)
+                acc, reads, iterations = rotor.iterate_hub([b.fmu for b in self.blades], self._take, self._update,
+                                                           self._update(self.reads, self.acc),
+                                                           lambda res, a: abs(res) < HUB_TOL * abs(a) + HUB_TOL_ABS, t + h)
+            except RuntimeError as e:
+                raise TurbineError(f"t = {t + h:g} s: {e}") from e
             self.reads = reads
         self.t, self.omega, self.acc = t + h, self.omega + h * acc, acc
         # Power and thrust of the loads held over the step, at its end.

@@ -7,6 +7,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 failed=()
 
+# The Python environment installs (network and pip, about 2 minutes on a fresh machine, most of it the
+# rosco wheel and its dependencies) while cargo compiles (CPU): started first, waited for before pytest.
+venv_log="$(mktemp)"
+bash tests/setup_venv.sh > "$venv_log" 2>&1 &
+venv_pid=$!
+trap 'kill "$venv_pid" 2>/dev/null; rm -f "$venv_log"' EXIT
+
 echo "== building the FMU (cargo run --release -p fmu-build)"
 if ! cargo run --release -p fmu-build; then
     echo "run_all: building the FMU failed" >&2
@@ -18,11 +25,14 @@ fi
 echo "== cargo test --workspace --profile fasttest"
 cargo test --workspace --profile fasttest || failed+=("cargo test")
 
-echo "== python environment"
-if ! bash tests/setup_venv.sh; then
+echo "== python environment (set up alongside the builds)"
+if ! wait "$venv_pid"; then
+    cat "$venv_log"
     echo "run_all: setting up the Python environment failed" >&2
     exit 1
 fi
+cat "$venv_log"
+rm -f "$venv_log"
 
 echo "== pytest tests/"
 "$root/.venv/bin/python" -m pytest tests/ -q -p no:cacheprovider "$@"

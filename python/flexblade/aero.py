@@ -159,7 +159,10 @@ class Rotor:
     undeformed coned blade, CCBlade's r), their chord, twist (rad, positive towards feather, so that it
     lowers the angle of attack), airfoil polars, Rhub, Rtip, B blades, air density."""
 
-    def __init__(self, r, chord, twist, polars, Rhub, Rtip, B=3, rho=1.225):
+    def __init__(self, r, chord, twist, polars, Rhub, Rtip, B=3, rho=1.225, ac_offset=None):
+        # The aerodynamic centre's offset from the pitch axis at zero pitch (AeroDyn's BlCrvAC, positive
+        # downwind, and BlSwpAC, positive against the rotation), m, per station; zero if not given.
+        self.ac_offset = np.zeros((len(r), 2)) if ac_offset is None else np.asarray(ac_offset, dtype=float)
         self.r = np.asarray(r, dtype=float)
         self.chord = np.asarray(chord, dtype=float)
         self.twist = np.asarray(twist, dtype=float)
@@ -188,7 +191,8 @@ class Rotor:
             raise InputError(f"{examples}: BlAFID {blade['af_id'].max()} but {len(polars)} airfoil files")
         r = hub_radius + blade["span"]
         return cls(ccblade_radii(r, hub_radius, tip_radius), blade["chord"], blade["twist"],
-                   [polars[k - 1] for k in blade["af_id"]], hub_radius, tip_radius, B=3, rho=rho)
+                   [polars[k - 1] for k in blade["af_id"]], hub_radius, tip_radius, B=3, rho=rho,
+                   ac_offset=np.column_stack([blade["crv_ac"], blade["swp_ac"]]))
 
     def coefficients(self, alpha):
         """(cl, cd, cm) of every station (last axis) at α (rad, shape (..., n), wrapped into [−π, π)):

@@ -32,8 +32,9 @@ proportional damping 0.0022 s (BeamDyn's flap and torsion coefficient; the FMU h
 edgewise, 0.0014 s in BeamDyn, is over-damped by 57 %), hub inertia 115 926 kg m², generator 534.116
 kg m² through the gearbox ratio 97, generator efficiency 94.4 %; shaft tilt 5° (rotor end raised) through
 the hub pose `hub.theta2` = +5°, hub height 90 m, gravity 9.81 m/s² down. Tower and nacelle rigid.
-The aerodynamic centre's offsets from the pitch axis in the AeroDyn file (BlCrvAC, BlSwpAC, up to 0.57 m)
-are neglected: the loads act on the pitch axis.
+The aerodynamic centre lies off the pitch axis (the AeroDyn file's BlCrvAC, BlSwpAC, up to 0.57 m towards
+the leading edge): the force's moment about the station, d × F, is added to the pitching moment, so that
+the arm drives the elastic twist (`ac_transfer`).
 """
 
 import argparse
@@ -169,7 +170,7 @@ class Turbine:
     """A configured run; `run()` steps it to `t_end`, writing rows through `on_row`."""
 
     def __init__(self, fmu, wind, t_end, dt=0.02, fixed_speed=None, fixed_pitch=None, gravity=True, tilt=True,
-                 motion_in_inflow=True, rigid=False, folder=None, extra=None, examples=None):
+                 motion_in_inflow=True, rigid=False, ac_transfer=True, folder=None, extra=None, examples=None):
         lib, ex = control.rosco_paths()
         self.examples = pathlib.Path(examples or ex)
         self.rotor = aero.Rotor.nrel5mw(self.examples, hub_radius=HUB_RADIUS)
@@ -177,6 +178,7 @@ class Turbine:
         self.fixed_speed, self.fixed_pitch = fixed_speed, fixed_pitch
         self.tilt = TILT if tilt else 0.0
         self.motion_in_inflow = motion_in_inflow
+        self.ac_transfer = ac_transfer
         self.folder = pathlib.Path(folder or tempfile.mkdtemp(prefix="turbine-"))
         self.folder.mkdir(parents=True, exist_ok=True)
         self.discon = control.run_copy_of_discon(self.examples / "DISCON.IN", self.folder)
@@ -242,7 +244,11 @@ class Turbine:
         self.phi = loads["phi"]
         Np, Tp, Mp = (self.rotor.lump(loads[k]) for k in ("Np", "Tp", "Mp"))
         F = Np[..., None] * xb - Tp[..., None] * yb
-        M = Mp[..., None] * a
+        # The pitching moment is about the aerodynamic centre; the force acts there too, so its moment
+        # about the station on the pitch axis is added: d × F, d the offset in the station's (pitched)
+        # frame, BlCrvAC along its x1 (downwind at zero pitch), BlSwpAC along its x2 (against the rotation).
+        d = self.rotor.ac_offset[:, :1] * R[..., :, 0] + self.rotor.ac_offset[:, 1:] * R[..., :, 1]
+        M = Mp[..., None] * a + (np.cross(d, F) if self.ac_transfer else 0.0)
         Fb = np.einsum("bsji,bsj->bsi", R, F)
         Mb = np.einsum("bsji,bsj->bsi", R, M)
         self.last_inflow = (Vx, Vy)

@@ -10,6 +10,8 @@ use crate::linsolve::SparseKkt;
 use crate::loads::SceneLoad;
 use nalgebra::Vector3;
 
+mod multipliers;
+
 /// Integration and iteration settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
@@ -71,6 +73,20 @@ pub struct StepInputs {
     pub hub_theta_end: Vector3<f64>,
 }
 
+/// The rates of the prescribed hub motion over a step (the inputs interpolated linearly over the
+/// communication step, ψ̇ linearly): the time dependence of the root rows, for
+/// `System::consistent_multipliers`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HubRates {
+    /// ψ̈, rad/s² (ψ̇ is the state's).
+    pub psi_acc: f64,
+    /// Pitch rate, rad/s.
+    pub pitch_rate: f64,
+    /// Hub centre velocity, m/s, and the rate of the hub rotation vector, rad/s.
+    pub x_rate: Vector3<f64>,
+    pub theta_rate: Vector3<f64>,
+}
+
 /// The complete dynamic state (a plain value: cloning it is an FMU state).
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
@@ -85,6 +101,10 @@ pub struct State {
     /// pseudo-acceleration is z̈.
     pub acc: Vec<f64>,
     pub lam: Vec<f64>,
+    /// The multipliers of the index-1 equations at this state's position and velocity
+    /// (`System::consistent_multipliers`), which the outputs read instead of `lam` when the step is
+    /// the trapezoidal rule, whose raw multipliers do not converge; empty otherwise.
+    pub lam_out: Vec<f64>,
     /// Prescribed hub angle ψ about x̄1 and its rate (root joints 2 and 3).
     pub psi: f64,
     pub psi_rate: f64,
@@ -161,6 +181,8 @@ impl State {
     pub fn assign_from(&mut self, o: &State) {
         let (mut frames, mut z, mut zd, mut zdd, mut acc, mut lam) = (std::mem::take(&mut self.frames), std::mem::take(&mut self.z), std::mem::take(&mut self.zd), std::mem::take(&mut self.zdd), std::mem::take(&mut self.acc), std::mem::take(&mut self.lam));
         let mut frame_times = std::mem::take(&mut self.frame_times);
+        let mut lam_out = std::mem::take(&mut self.lam_out);
+        lam_out.clone_from(&o.lam_out);
         let mut station_loads = std::mem::take(&mut self.station_loads);
         station_loads.clone_from(&o.station_loads);
         let mut k_source = self.k_source.take();
@@ -176,7 +198,7 @@ impl State {
             (_, theirs) => k_source = theirs.clone(),
         }
         // Every other field is Copy (the compiler checks that here).
-        *self = State { frames, frame_times, z, zd, zdd, acc, lam, k_source, station_loads, ..*o };
+        *self = State { frames, frame_times, z, zd, zdd, acc, lam, lam_out, k_source, station_loads, ..*o };
     }
 
     /// Records this iterate as the source of K̂ for steps of length dt (no allocation once recorded).
@@ -210,6 +232,8 @@ impl State {
         }
         v.push(self.acc.len() as f64);
         v.extend_from_slice(&self.acc);
+        v.push(self.lam_out.len() as f64);
+        v.extend_from_slice(&self.lam_out);
         v.extend_from_slice(&self.frame_times);
         v.extend([self.psi, self.psi_rate, self.work_ext, self.work_damp, self.power_ext, self.power_damp, self.azimuth, self.iterations as f64, self.updates as f64, self.residual, self.gap, self.f_ext[0], self.f_ext[1], self.f_ext[2], self.root_torque, self.pitch]);
         v.extend(self.hub_x.iter().chain(self.hub_theta.iter()));
@@ -234,7 +258,12 @@ impl State {
             Some(x) if x == 0.0 || x == n as f64 => x as usize,
             other => return Err(format!("state holds a pseudo-acceleration of length {other:?}; this model needs 0 or {n}")),
         };
-        let at_stations = at_acc + 1 + na + frames + 23;
+        let at_lam_out = at_acc + 1 + na;
+        let nl = match v.get(at_lam_out).copied() {
+            Some(x) if x == 0.0 || x == nc as f64 => x as usize,
+            other => return Err(format!("state holds consistent multipliers of length {other:?}; this model needs 0 or {nc}")),
+        };
+        let at_stations = at_lam_out + 1 + nl + frames + 23;
         let ns = match v.get(at_stations).copied() {
             Some(x) if x >= 0.0 && x <= crate::scene::config::MAX_STATIONS as f64 && x.fract() == 0.0 => x as usize,
             other => return Err(format!("state holds {other:?} load stations; at most {} are possible", crate::scene::config::MAX_STATIONS)),
@@ -269,6 +298,8 @@ impl State {
         let (z, zd, zdd, lam) = (take(n), take(n), take(n), take(nc));
         let _ = take(1);
         let acc = take(na);
+        let _ = take(1);
+        let lam_out = take(nl);
         let frame_times = take(frames);
         let s = take(23);
         let _ = take(1);
@@ -282,6 +313,7 @@ impl State {
             zdd,
             acc,
             lam,
+            lam_out,
             psi: s[0],
             psi_rate: s[1],
             work_ext: s[2],
@@ -392,6 +424,9 @@ pub struct System {
     mats: Vec<BodyMatrices>,
     /// Boxed: `residual` takes it out and puts it back, a pointer moved rather than the struct copied.
     kkt: Option<Box<SparseKkt>>,
+    /// A second K̂ storage, for `consistent_multipliers` (made on first use), so that the step's
+    /// factorization survives it.
+    kkt_aux: Option<Box<SparseKkt>>,
     rhs: Vec<f64>,
     /// Frame-update work storage: FE values of (z, ż, z̈) before and after, and reduced columns.
     /// Newton increment work vector.
@@ -471,7 +506,7 @@ impl System {
         let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
         let station_cols = stations.iter().map(|st| StationColumns::new(&st.observer)).collect();
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
+        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, kkt_aux: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
         let order = sys.pattern_order();
         sys.kkt = Some(Box::new(SparseKkt::new(n, &order).expect("the model's K̂ pattern")));
         sys
@@ -848,6 +883,7 @@ impl System {
         self.factored.invalidate();
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
         s.lam.iter_mut().for_each(|v| *v = 0.0);
+        s.lam_out.clear();
         // An undeformed blade at rest is aligned with its frames by construction; the update would
         // only add round-off to z (and an initial pitch or hub pose needs z exactly zero).
         let deformed = s.z.iter().chain(s.zd.iter()).any(|v| *v != 0.0);
@@ -1190,6 +1226,7 @@ impl System {
         let (a0, a1) = nm.coefficients(dt);
         let mut s = self.copy_of(s0);
         s.t = t_end;
+        s.lam_out.clear();
         self.set_station_loads(&mut s, inputs);
         self.newton_increments.clear();
         for f in s.frames.iter_mut() {

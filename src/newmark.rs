@@ -36,6 +36,12 @@ impl Newmark {
         Newmark { gamma, beta: 0.25 * (gamma + 0.5).powi(2), alpha_m, alpha_f }
     }
 
+    /// Whether this is the trapezoidal rule (γ = ½: Newmark at α = 0, generalized-α at ρ∞ = 1), whose
+    /// raw multipliers on the index-3 equations do not converge (`System::consistent_multipliers`).
+    pub fn is_trapezoidal(&self) -> bool {
+        (self.gamma - 0.5).abs() <= 1e-12
+    }
+
     /// Whether the pseudo-acceleration differs from the acceleration (generalized-α), so that it is
     /// state of its own (`State::acc`).
     pub fn has_pseudo_acceleration(&self) -> bool {

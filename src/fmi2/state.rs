@@ -109,7 +109,8 @@ const MAGIC: &[u8; 8] = b"FLXBLDST";
 /// 3: and generalized-α's pseudo-acceleration (`State::acc`, empty for Newmark).
 /// 4: and each frame's last update time (`State::frame_times`, for lazy frame updates).
 /// 5: and the precone and the station loads of the last step (`State::precone`, `State::station_loads`).
-const VERSION: u32 = 5;
+/// 6: and the consistent multipliers of the trapezoidal rule (`State::lam_out`).
+const VERSION: u32 = 6;
 
 /// FNV-1a, 64 bit: the checksum at the end of a serialized state.
 fn fnv1a_64(bytes: &[u8]) -> u64 {

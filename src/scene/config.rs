@@ -207,7 +207,9 @@ pub struct SceneConfig {
     pub hub_inertia: f64,
     /// Keep the Newton iteration matrix's factorization across steps and refactorize only when
     /// Newton contracts slowly (`dynamics::REFACTOR_CONTRACTION`); false refactorizes at every step.
-    /// The solution is the same within the Newton tolerance. Not an FMU parameter. (default: true)
+    /// The solution is the same within the Newton tolerance. Not an FMU parameter; the trapezoidal
+    /// rule (α = 0, ρ∞ = 1) refactorizes every step whatever this says, since its undamped multiplier
+    /// mode amplifies what a reused K̂ leaves (`tests/solver/root_loads.rs`). (default: true)
     pub reuse_factorization: bool,
 }
 

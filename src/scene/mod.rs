@@ -9,7 +9,7 @@ pub use outputs::{Diagnostics, FrameOutput, Outputs, StationOutput};
 
 use crate::assembly::{End, Model, Partner, Row};
 use crate::beam::BladeTable;
-use crate::dynamics::{PointLoad, Settings, State, StepInputs, System};
+use crate::dynamics::{HubRates, PointLoad, Settings, State, StepInputs, System};
 use crate::error::SolverError;
 use crate::frame::{Frame, rodrigues, spurrier};
 use crate::newmark::Newmark;
@@ -213,11 +213,12 @@ impl Scene {
         let l = &cfg.load;
         let pulse = cfg.scene_load.then_some(*l);
         let mass: f64 = model.bodies.iter().map(|b| b.mass_total).sum();
+        let newmark = match cfg.integrator {
+            Integrator::Newmark => Newmark::new(cfg.alpha),
+            Integrator::GeneralizedAlpha => Newmark::generalized_alpha(cfg.rho_inf),
+        };
         let settings = Settings {
-            newmark: match cfg.integrator {
-                Integrator::Newmark => Newmark::new(cfg.alpha),
-                Integrator::GeneralizedAlpha => Newmark::generalized_alpha(cfg.rho_inf),
-            },
+            newmark,
             newton_tol: cfg.newton_tol,
             max_iterations: cfg.max_iterations,
             update_frames: cfg.update_frames,
@@ -229,7 +230,10 @@ impl Scene {
             length,
             force_scale: mass * 1e-3,
             hub_inertia: cfg.hub_inertia,
-            reuse_factorization: cfg.reuse_factorization,
+            // The trapezoidal rule's multiplier mode is undamped: a K̂ kept from an earlier step left
+            // Newton remainders that excited it to 1e8 N at Δt = 3.125e-4 s on the Section 5 speed-up
+            // and into the motion (`tests/solver/root_loads.rs`); refactorized every step, 3e2 N.
+            reuse_factorization: cfg.reuse_factorization && !newmark.is_trapezoidal(),
             station_loads_follow: cfg.station_load_frame == StationLoadFrame::Blade,
         };
 
@@ -256,6 +260,7 @@ impl Scene {
             zdd: vec![0.0; n],
             acc: Vec::new(),
             lam: vec![0.0; nc],
+            lam_out: Vec::new(),
             psi: cfg.azimuth0,
             psi_rate: if cfg.root_joint == RootJoint::PrescribedSpeed { cfg.rotor_speed0 } else { 0.0 },
             work_ext: 0.0,
@@ -499,6 +504,8 @@ impl Scene {
         let _ = dt;
         // The first substep starts from the state itself (a step works on its own copy and leaves
         // its start untouched), the later ones from the substep before.
+        let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
+        let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, m_station: inputs.m_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t), hub_x_end: hx0 + (hx1 - hx0) * frac(t), hub_theta_end: ht0 + (ht1 - ht0) * frac(t) };
         let mut cur: Option<State> = None;
         let (mut iters, mut updates) = (0, 0);
         for k in 0..n {
@@ -509,8 +516,6 @@ impl Scene {
             } else {
                 t0 + h * (k + 1) as f64 / n as f64
             };
-            let frac = |t: f64| if (t - t0 - h).abs() <= 1e-9 * h { 1.0 } else { (t - t0) / h };
-            let si = |t: f64| StepInputs { f_ext: Vector3::from(inputs.f_ext), f_station: inputs.f_station, m_station: inputs.m_station, root_torque: inputs.root_torque, hub_rate_end: rate0 + (rate1 - rate0) * frac(t), pitch_end: pitch0 + (inputs.pitch - pitch0) * frac(t), hub_x_end: hx0 + (hx1 - hx0) * frac(t), hub_theta_end: ht0 + (ht1 - ht0) * frac(t) };
             let next = match Self::substep(&mut self.sys, &mut self.messages, cur.as_ref().unwrap_or(&self.state), t_end, &si, 0) {
                 Ok(n) => n,
                 Err(SolverError::Step { time, reason }) => {
@@ -532,6 +537,13 @@ impl Scene {
         let mut s = cur.expect("at least one substep");
         s.iterations = iters;
         s.updates = updates;
+        if self.sys.settings.newmark.is_trapezoidal() {
+            // The root loads of the trapezoidal rule from the index-1 equations (`multipliers`); the
+            // hub inputs move linearly over the communication step, ψ̇ linearly.
+            let rates = HubRates { psi_acc: (rate1 - rate0) / h, pitch_rate: (inputs.pitch - pitch0) / h, x_rate: (hx1 - hx0) / h, theta_rate: (ht1 - ht0) / h };
+            let t_end = s.t;
+            s.lam_out = self.sys.consistent_multipliers(&s, &si(t_end), &rates)?;
+        }
         self.update_azimuth(&mut s);
         let old = std::mem::replace(&mut self.state, s);
         self.sys.recycle(old);
@@ -630,13 +642,15 @@ impl Scene {
         let mut ends = self.ends.borrow_mut();
         m.fill_ends(&s.z, &s.frames, &mut ends);
         let ends = &*ends;
+        // The trapezoidal rule's root loads are its consistent multipliers (`State::lam_out`).
+        let lam = if s.lam_out.is_empty() { &s.lam } else { &s.lam_out };
         for (i, row) in m.rows.iter().enumerate() {
             match row {
                 Row::RootOnHub { .. } => {
-                    force += m.hub_force(i, s.lam[i], &s.frames);
-                    moment += m.hub_moment(i, s.lam[i], &s.frames, ends, &pose);
+                    force += m.hub_force(i, lam[i], &s.frames);
+                    moment += m.hub_moment(i, lam[i], &s.frames, ends, &pose);
                 }
-                Row::Orientation { .. } => moment += m.hub_moment(i, s.lam[i], &s.frames, ends, &pose),
+                Row::Orientation { .. } => moment += m.hub_moment(i, lam[i], &s.frames, ends, &pose),
                 _ => {}
             }
         }
@@ -668,6 +682,20 @@ impl Scene {
             load_force: lf.into(),
             stations: self.station_outputs(),
         }
+    }
+
+    /// The root force from the step's own multipliers (`State::lam`), fixed frame, N: the output
+    /// `root_force` before the trapezoidal rule's consistent multipliers replace them (a diagnostic).
+    pub fn raw_root_force(&self) -> [f64; 3] {
+        let s = &self.state;
+        let m = &self.sys.model;
+        let mut force = Vector3::zeros();
+        for (i, row) in m.rows.iter().enumerate() {
+            if let Row::RootOnHub { .. } = row {
+                force += m.hub_force(i, s.lam[i], &s.frames);
+            }
+        }
+        force.into()
     }
 
     /// The motion of every load station (`StationOutput`).

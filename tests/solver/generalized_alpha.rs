@@ -63,8 +63,9 @@ fn rho_one_is_the_trapezoidal_rule() {
 ///   ρ∞ = 0.5: 2.00, 2.00; 2.00, 1.98; 1.93, 1.47
 ///   ρ∞ = 0.8: 2.00, 2.00; 1.99, 1.95; 1.85, 1.10
 ///   ρ∞ = 0.9: 2.00, 2.00; 1.99, 1.94; 1.83, 1.05
-///   ρ∞ = 1: 2.00, 2.00; 1.98, 1.87; the root force's error does not shrink (2.4e5 N RMS at every Δt:
-///   the trapezoidal rule's undamped multiplier error, Cardona & Géradin 1989).
+///   ρ∞ = 1: 2.00, 2.00; 1.99, 1.94; 1.82, 1.04, from the consistent multipliers that the outputs of
+///   the trapezoidal rule read (its raw ones do not converge: 2.4e5 N RMS at every Δt, the undamped
+///   multiplier error of Cardona & Géradin 1989, `tests/solver/root_loads.rs`).
 /// At the finer steps the root force converges at about 1.6 (successive differences from 5e-3 to
 /// 1.6e-4 s at ρ∞ = 0.5: ratios 2.9, 3.3, 2.2, 3.2), below the second order of the analysis; the
 /// tip's position stays at 2. Newmark at α = 0.08 is first order.
@@ -81,11 +82,9 @@ fn generalized_alpha_converges_at_second_order() {
         eprintln!("ρ∞ = {rho}: orders (tip, velocity, root force) {coarse:.2?} then {fine:.2?}; errors {e:.3?}");
         assert!(coarse[0] >= 1.9 && fine[0] >= 1.9, "ρ∞ = {rho}: tip orders {coarse:?} {fine:?}");
         assert!(coarse[1] >= 1.9 && fine[1] >= 1.85, "ρ∞ = {rho}: velocity orders {coarse:?} {fine:?}");
-        if rho < 1.0 {
-            assert!(coarse[2] >= 1.8, "ρ∞ = {rho}: root force order {:.2}", coarse[2]);
-        } else {
-            assert!(e[2].2 > 0.5 * e[0].2, "ρ∞ = 1: the root force error should not shrink ({:.3e} -> {:.3e})", e[0].2, e[2].2);
-        }
+        // ρ∞ = 1 is the trapezoidal rule, whose output root loads are its consistent multipliers
+        // (`tests/solver/root_loads.rs`; its raw ones do not converge).
+        assert!(coarse[2] >= 1.8, "ρ∞ = {rho}: root force order {:.2}", coarse[2]);
     }
     let (_, [coarse, _]) = orders(&SceneConfig::default());
     assert!((0.8..1.3).contains(&coarse[0]), "Newmark α = 0.08: tip order {:.2}, expected 1", coarse[0]);

@@ -23,6 +23,7 @@ mod paper_blade;
 mod pitch;
 mod reference;
 mod robustness;
+mod root_loads;
 mod rotating_frequencies;
 mod rotation;
 mod rotor;

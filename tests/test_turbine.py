@@ -86,6 +86,41 @@ def test_three_blades_agree_without_gravity_tilt_and_shear(fmu_path):
         assert abs(d - 120.0 * k) < 2.0 or abs(d - (360.0 - 120.0 * k)) < 2.0, (k, d)
 
 
+def test_blade_energy_balance_over_whole_revolutions(fmu_path):
+    """Issue 20's check 3 on flexible blades at 12.1 rpm, pitch 0, 11.4 m/s, with gravity, shaft tilt and
+    shear 0.2 (1P loading): over the two whole revolutions after t = 6 s, the blades' power into the hub,
+    the mean of Σ τ_i Ω (τ_i from the root loads, as the hub equation reads them), equals the mean
+    `aero_power` (the master's Σ F·v + M·ω of the station loads) minus the blades' structural damping
+    (`energy.damping`) and the change of their kinetic and strain energy. The issue asks 0.5 % of the
+    aerodynamic power; this asks 0.1 %. Measured: 5.1245 MW against 5.1267 MW (4.2e-4), with
+    aerodynamic power 5.1192 MW, damping 175 W and the blades' energy falling by 7.7 kW as their
+    transient settles. What is left is the numerical damping of α = 0.08 and gravity's work (zero
+    over whole revolutions of a periodic motion, not exactly of one still settling)."""
+    tur = turbine.Turbine(fmu_path, turbine.Wind(11.4, shear=0.2), 0.0, fixed_speed=RATED, fixed_pitch=0.0)
+    try:
+        names = ["energy.kinetic", "energy.strain", "energy.damping"]
+
+        def energies():
+            return np.array([b.fmu.getReal([b.vars[n].valueReference for n in names]) for b in tur.blades])
+
+        for _ in range(300):
+            tur.step()
+        e0 = energies()
+        n = 2 * int(round(2 * math.pi / RATED / tur.dt))
+        aero, hub = [], []
+        for _ in range(n):
+            row = tur.step()
+            aero.append(row["aero_power"])
+            hub.append(sum(tur.hub_torque(r) for r in tur.reads) * tur.omega)
+        e1 = energies()
+    finally:
+        tur.close()
+    T = n * tur.dt
+    d_kin, d_strain, d_damp = (e1 - e0).sum(axis=0)
+    want = np.mean(aero) - d_damp / T - (d_kin + d_strain) / T
+    assert abs(np.mean(hub) - want) <= 1e-3 * np.mean(aero), (np.mean(hub), want, np.mean(aero), d_damp / T, (d_kin + d_strain) / T)
+
+
 def test_closed_loop_at_16_m_s_finds_the_rated_point(fmu_path):
     """ROSCO in the loop at 16 m/s on rigid blades, started at the steady point: over the last 5 s of 15 s
     the mean pitch within 0.5° of the pitch at which the rigid rotor (CCBlade's equations,

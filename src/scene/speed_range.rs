@@ -144,8 +144,17 @@ impl Scene {
 
     /// Why a step may fail or be inaccurate at this rotor speed, if it lies outside the reduced
     /// model's accurate range.
+    /// A speed within 1e-3 of the range (relative to modes_omega, or 1 rad/s) counts as in it: before
+    /// the first step the range is the point modes_omega, and a first step that failed at that speed
+    /// give or take round-off was blamed on the speed ("1.190 rad/s is outside [1.190, 1.190]").
     pub(super) fn speed_note(&self, omega: f64) -> Option<String> {
-        self.speed.as_ref().filter(|w| w.tolerance < 1.0 && (omega.abs() > w.good.1 || omega.abs() < w.good.0)).map(|w| w.note(omega.abs()))
+        self.speed
+            .as_ref()
+            .filter(|w| {
+                let margin = 1e-3 * w.modes_omega.abs().max(1.0);
+                w.tolerance < 1.0 && (omega.abs() > w.good.1 + margin || omega.abs() < w.good.0 - margin)
+            })
+            .map(|w| w.note(omega.abs()))
     }
 }
 

@@ -69,6 +69,18 @@ fn leaving_the_accurate_range_is_logged() {
     assert!(full.accurate_speeds().is_none() && full.reduced_frequency_error(1.0).is_none());
 }
 
+/// A first step that fails at the modes' own speed (Newton capped at one iteration) is not blamed on
+/// the speed: the accurate range is then the point modes_omega, and the speed, equal to it give or
+/// take round-off (read from the coned root triad at azimuth 2π/3), was reported outside
+/// "[1.190, 1.190] rad/s" (the turbine at 10 m/s).
+#[test]
+fn a_failure_at_the_modes_own_speed_does_not_blame_the_speed() {
+    let cfg = SceneConfig { rotor_speed0: 12.0, max_iterations: 1, precone: -0.0436, azimuth0: 2.0944, ..blade_scene(RootJoint::PrescribedSpeed, Reduction::FixedFixed, Some(12.0)) };
+    let mut s = Scene::new(&cfg).unwrap();
+    let err = s.advance(0.01, &Inputs { rotor_speed_in: 12.0, ..Inputs::default() }).unwrap_err().to_string();
+    assert!(err.contains("Newton did not converge") && !err.contains("outside the range"), "{err}");
+}
+
 /// The default model's modes default to |rotor_speed0| without the scene load and to Omega_n with it
 /// (the Section 5 scene).
 #[test]

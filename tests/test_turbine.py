@@ -3,6 +3,7 @@ what others computed, in short runs (the closed-loop runs over minutes are in be
 rigid blades at fixed speed and pitch against CCBlade, the pitch sign, the symmetry of the three blades,
 the gravity phases, a short closed-loop run at rated, and the failures."""
 
+import csv
 import math
 import shutil
 import subprocess
@@ -161,3 +162,29 @@ def test_a_failing_controller_ends_the_run(fmu_path, tmp_path):
     with pytest.raises(turbine.TurbineError) as e:
         run(fmu_path, turbine.Wind(11.4), 1.0, examples=examples)
     assert "controller" in str(e.value) and "ROSCO" in str(e.value), str(e.value)
+
+
+def test_power_curve_runs_each_wind_speed_and_resumes(fmu_path, tmp_path):
+    """`--power-curve 10:12:2` (2 s runs, means over the last 1 s): power_curve.csv has the issue's
+    columns, one row per wind speed, and each row is exactly the means of the same run made directly
+    (`turbine.simulate`: the parallel workers change nothing); a failing run (Newton capped at one
+    iteration) is reported with its message and exit status 1; a rerun with the same settings runs
+    nothing and leaves the runs' files as they were."""
+    from flexblade import power_curve
+    out = tmp_path / "pc"
+    cmd = [sys.executable, "-m", "flexblade.turbine", "--power-curve", "10:12:2", "--t-end", "2", "--window", "1",
+           "--out", str(out), "--fmu", fmu_path]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    with open(out / "power_curve.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert list(rows[0]) == power_curve.SUMMARY and [float(x["wind"]) for x in rows] == [10.0, 12.0]
+    direct = power_curve.means(turbine.simulate(fmu_path, turbine.Wind(12.0), 2.0), 1.0)
+    assert {k: float(v) for k, v in rows[1].items()} == direct
+    assert (out / "power_curve.png").stat().st_size > 0
+    stamps = {p.name: p.stat().st_mtime_ns for p in (out / "runs").iterdir()}
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0 and "(0 run now)" in r.stdout, (r.stdout, r.stderr)
+    assert {p.name: p.stat().st_mtime_ns for p in (out / "runs").iterdir()} == stamps
+    r = subprocess.run(cmd[:4] + ["10:10:1"] + cmd[5:] + ["--set", "max_iterations=1"], capture_output=True, text=True)
+    assert r.returncode == 1 and "10 m/s failed" in r.stderr and "FMU" in r.stderr, r.stderr

@@ -4,6 +4,7 @@ controller (`flexblade.control`), on a rigid hub and drivetrain that this master
 
     python -m flexblade.turbine --wind 11.4 --t-end 180 --out DIR [--shear 0.2] [--wind-file F.csv]
                                 [--fixed-speed RPM --fixed-pitch DEG] [--no-gravity] [--dt 0.02]
+    python -m flexblade.turbine --power-curve 4:25:1 --out DIR [--t-end 180 --window 60]
 
 Conventions (those of the FMU's coupling interface): x̄1 the shaft axis before tilt, pointing
 downwind; x̄3 up; the rotor turns positively about the shaft axis; wind along +x̄1.
@@ -347,7 +348,7 @@ def simulate(fmu, wind, t_end, out=None, progress=False, **kw):
     """Runs a turbine; returns the rows (dicts). With `out`, writes out/turbine.csv row by row (complete
     up to a failure, which is raised as TurbineError afterwards)."""
     rows = []
-    tur = Turbine(fmu, wind, t_end, folder=out, **kw)
+    tur = Turbine(fmu, wind, t_end, folder=kw.pop("folder", out), **kw)
     writer, fh = None, None
     if out is not None:
         fh = open(pathlib.Path(out) / "turbine.csv", "w", newline="")
@@ -401,6 +402,12 @@ def main(argv=None):
     ap.add_argument("--no-gravity", action="store_true")
     ap.add_argument("--rigid", action="store_true", help="blades 1e4 times stiffer (the checks' rigid rotor)")
     ap.add_argument("--set", nargs="*", default=[], metavar="name=value", help="more FMU parameters of every blade")
+    ap.add_argument("--power-curve", metavar="START:STOP:STEP",
+                    help="one closed-loop run per wind speed (m/s, STOP included) in parallel, resumable: "
+                         "DIR/power_curve.csv and .png, the runs in DIR/runs (flexblade.power_curve)")
+    ap.add_argument("--window", type=float, default=60.0, help="--power-curve: the means are over the last "
+                                                                "WINDOW seconds of each run (default 60)")
+    ap.add_argument("--workers", type=int, help="--power-curve: worker processes (default: 2 or fewer)")
     a = ap.parse_args(argv)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -420,6 +427,20 @@ def main(argv=None):
     if a.fixed_speed is not None:
         kw.update(fixed_speed=a.fixed_speed * math.pi / 30, fixed_pitch=math.radians(a.fixed_pitch))
     start = time.time()
+    if a.power_curve:
+        from . import power_curve
+        try:
+            winds = power_curve.parse_range(a.power_curve)
+        except ValueError as e:
+            ap.error(str(e))
+        kw.pop("progress")
+        summary, failed, ran = power_curve.power_curve(a.fmu, winds, a.t_end, out, window=a.window, workers=a.workers,
+                                                       progress=sys.stderr.isatty(), **kw)
+        for w, msg in failed.items():
+            print(f"flexblade.turbine: {w:g} m/s failed: {msg}", file=sys.stderr)
+        print(f"{len(summary)} of {len(winds)} wind speeds ({ran} run now) in {time.time() - start:.1f} s; "
+              f"{out / 'power_curve.csv'}")
+        return 1 if failed else 0
     rows = []
     try:
         rows = simulate(a.fmu, wind, a.t_end, out=out, **kw)

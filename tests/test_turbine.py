@@ -188,3 +188,85 @@ def test_power_curve_runs_each_wind_speed_and_resumes(fmu_path, tmp_path):
     assert {p.name: p.stat().st_mtime_ns for p in (out / "runs").iterdir()} == stamps
     r = subprocess.run(cmd[:4] + ["10:10:1"] + cmd[5:] + ["--set", "max_iterations=1"], capture_output=True, text=True)
     assert r.returncode == 1 and "10 m/s failed" in r.stderr and "FMU" in r.stderr, r.stderr
+
+
+def _flap_pulse(fmu_path, motion_in_inflow, steps=400, peak=1e5):
+    """Flexible blades at 12.1 rpm, pitch 0, 11.4 m/s, no gravity, tilt or shear; from t = 6 s a pulse
+    downwind at blade 1's tip, a half sine of 1e5 N over 0.5 s (short against the first flap period,
+    1.3 s, long against the second's, which it leaves nearly unexcited). Returns, from the pulse's end,
+    the time, blade 1's tip deflection out of the rotor plane minus blade 2's (the pulse's response
+    alone: the blades are otherwise equal to 1e-6), the same difference of the stations' out-of-plane
+    velocities and of the blades' kinetic energy, and the turbine (closed) with its inflow before the
+    pulse."""
+    tur = turbine.Turbine(fmu_path, turbine.Wind(11.4), 0.0, fixed_speed=RATED, fixed_pitch=0.0, gravity=False,
+                          tilt=False, motion_in_inflow=motion_in_inflow, extra={"load_radius": 61.5})
+    b1 = tur.blades[0]
+    f_vr = [b1.vars[f"F_ext.x{c}"].valueReference for c in (1, 2, 3)]
+    ke = [b.vars["energy.kinetic"].valueReference for b in tur.blades[:2]]
+    t, d, dv, dke = [], [], [], []
+    n_pulse = 25
+    try:
+        for k in range(300 + n_pulse + steps):
+            if k == 300:
+                inflow = tur.last_inflow
+            if 300 <= k < 300 + n_pulse:
+                # The FMU holds F_ext over the step: the half sine at the step's midpoint.
+                b1.fmu.setReal(f_vr, list(peak * math.sin(math.pi * (k - 300 + 0.5) / n_pulse) * tur.axis))
+            if k == 300 + n_pulse:
+                b1.fmu.setReal(f_vr, [0.0, 0.0, 0.0])
+            row = tur.step()
+            if k >= 300 + n_pulse:
+                t.append(row["time"] - 6.0 - 0.02 * n_pulse)
+                d.append(row["tip_oop_1"] - row["tip_oop_2"])
+                v = [r["v"] @ tur.axis for r in tur.reads[:2]]
+                dv.append(v[0] - v[1])
+                dke.append(tur.blades[0].fmu.getReal([ke[0]])[0] - tur.blades[1].fmu.getReal([ke[1]])[0])
+    finally:
+        tur.close()
+    return np.array(t), np.array(d), np.array(dv), np.array(dke), tur, inflow
+
+
+def _damped_fit(t, d):
+    """Least-squares damped sinusoid A e^(−ζωt) cos(ω√(1−ζ²) t + φ) + c: (ω, ζ)."""
+    from scipy.optimize import curve_fit
+    f = lambda t, a, z, w, p, c: a * np.exp(-z * w * t) * np.cos(w * np.sqrt(1 - z * z) * t + p) + c  # noqa: E731
+    lo, hi = [-np.inf, 0.0, 0.0, -np.inf, -np.inf], [np.inf, 0.99, np.inf, np.inf, np.inf]
+    spec = np.abs(np.fft.rfft(d - d.mean(), 8 * len(d)))
+    w0 = 2 * np.pi * np.fft.rfftfreq(8 * len(d), t[1] - t[0])[np.argmax(spec[1:]) + 1]
+    p, _ = curve_fit(f, t, d, p0=[np.abs(d).max(), 0.05, w0, 0.0, d.mean()], bounds=(lo, hi), max_nfev=20000)
+    return abs(p[2]), abs(p[1])
+
+
+def test_aerodynamic_damping_of_the_flap_mode(fmu_path):
+    """Issue 20's check 6. The flap mode's damping ratio from a damped-sinusoid fit of blade 1's tip
+    response to a pulse in operation (a half sine of 2e4 N over 0.5 s at the tip, 0.6 m of response:
+    linear), 8 s from the pulse's end, against the quasi-steady estimate from the same polars,
+    ζ_aero = Σ c_i φ_i² / (2 ω M):
+      - c_i = ∂F_n,i/∂V_x,i, the change of station i's lumped normal force with the wind through it
+        (the master's own BEM, CCBlade's equations, the induction re-solved with it: quasi-steady; a
+        central difference of ±0.1 m/s at the inflow before the pulse); a downwind station velocity
+        ẋ takes ẋ off V_x;
+      - φ_i, the mode's out-of-plane shape at the stations (tip 1), and ω from the run without the
+        stations' velocities in the inflow, whose response is the structural mode alone;
+      - M = Σ m_i φ_i², the tip-normalized modal mass, with m_i ElastoDyn's BMassDen (unadjusted, 0.7 %
+        above BeamDyn's blade) lumped as the loads are.
+    Measured: ζ = 0.726 fitted, 0.716 above the structural run's, against 0.720 (M = 787 kg, ω = 4.70
+    rad/s); asked within 15 %. Without the stations' velocities the fit shows the structural damping
+    alone: 0.0101 against ζ = 0.0011 ω (stiffness-proportional) plus Newmark's numerical damping at
+    α = 0.08, α ωΔt/2, together 0.0089; asked within 25 %."""
+    runs = {mi: _flap_pulse(fmu_path, mi, peak=2e4) for mi in (True, False)}
+    t0, d0, dv0, _, _, _ = runs[False]
+    w0, z0 = _damped_fit(t0, d0)
+    assert z0 == pytest.approx(0.0011 * w0 + 0.5 * 0.08 * w0 * 0.02, rel=0.25), (w0, z0)
+    late = t0 > 2.0
+    qd = dv0[late, -1]
+    phi = (dv0[late].T @ qd) / (qd @ qd)
+    t, d, _, _, tur, (vx, vy, theta) = runs[True]
+    w, z = _damped_fit(t, d)
+    rotor = tur.rotor
+    ed = np.loadtxt(turbine.ROOT / "resources" / "nrel5mw" / "NRELOffshrBsline5MW_Blade.dat", skiprows=16, max_rows=49)
+    m = rotor.lump(np.interp((rotor.r - turbine.HUB_RADIUS) / tur.length, ed[:, 0], ed[:, 2]))
+    normal = lambda u: rotor.lump(rotor.solve(u, vy, 0.0, twist=rotor.twist + theta)["Np"])[0]  # noqa: E731
+    c = (normal(vx + 0.1) - normal(vx - 0.1)) / 0.2
+    z_qs = np.sum(c * phi ** 2) / (2 * w0 * np.sum(m * phi ** 2))
+    assert z - z0 == pytest.approx(z_qs, rel=0.15), (z, z0, z_qs, w)

@@ -252,7 +252,7 @@ class Turbine:
         M = Mp[..., None] * a + (np.cross(d, F) if self.ac_transfer else 0.0)
         Fb = np.einsum("bsji,bsj->bsi", R, F)
         Mb = np.einsum("bsji,bsj->bsi", R, M)
-        self.last_inflow = (Vx, Vy)
+        self.last_inflow = (Vx, Vy, theta)
         return Fb, Mb, F, M
 
     def hub_torque(self, r):

@@ -182,10 +182,10 @@
     <ScalarVariable name="root.M3" valueReference="44" description="Moment the blade exerts on the hub about the root point, fixed-frame x3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.M_flap" valueReference="45" description="Root flapwise bending moment, about the root frame&apos;s x2 axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.M_flap" valueReference="45" description="Root flapwise bending moment: the moment the blade exerts on the hub, about the root frame&apos;s x2 axis (towards the trailing edge; the pitched, coned blade&apos;s). OpenFAST&apos;s RootMyb" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root.M_edge" valueReference="46" description="Root edgewise bending moment, about the root frame&apos;s x1 axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root.M_edge" valueReference="46" description="Root edgewise bending moment: minus the moment the blade exerts on the hub about the root frame&apos;s x1 axis (downwind at zero pitch; the pitched, coned blade&apos;s). OpenFAST&apos;s RootMxb with the opposite sign" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="energy.kinetic" valueReference="47" description="Kinetic energy of the blade (and of the hub, hub_inertia)" causality="output" variability="continuous" initial="calculated">

@@ -74,6 +74,9 @@ def test_three_blades_agree_without_gravity_tilt_and_shear(fmu_path):
         a = np.array([[r[f"{q}_{k}"] for k in (1, 2, 3)] for r in rows])
         scale = np.abs(a).max()
         assert np.abs(a - a[:, :1]).max() <= 1e-6 * scale, q
+    # The signs of OpenFAST's RootMyb (thrust downwind: positive) and RootMxb (loads that drive the
+    # rotor: positive), which root.M_flap keeps and root.M_edge turns (docs/system.md).
+    assert rows[-1]["root_M_flap_1"] > 0 and rows[-1]["root_M_edge_1"] < 0, (rows[-1]["root_M_flap_1"], rows[-1]["root_M_edge_1"])
     _, rows = run(fmu_path, turbine.Wind(11.4), 6.0, fixed_speed=RATED, fixed_pitch=0.0, rigid=True)
     rev = last_revolution(rows, RATED)
     t = np.array([r["time"] for r in rev])

@@ -4,6 +4,12 @@ getReal, FMU-state save and restore of the hub iteration), the aerodynamics (`fl
 controller and the rest of the master; and the same 60 s with the communication step halved, for the
 mean power and tip deflection it changes.
 
+CCBlade in the loop, beside it: `wisdem.ccblade` takes the deflected geometry as constructor arguments
+(precurve, presweep, twist) and its compiled binding truncates a per-station Uinf to its first element,
+so in the loop every blade would need a CCBlade built from the stations' motion and a
+`distributedAeroLoads` call every step. Their cost is timed on the run's own last state (the three
+blades' deflection, twist and azimuth) and put in place of the vectorized aerodynamics' share.
+
     .venv/bin/python benches/turbine_speed.py [--t-end 60]
 """
 
@@ -46,7 +52,25 @@ def run(t_end, dt):
     finally:
         tur.close()
     wall = time.perf_counter() - start
-    return wall, spent, rows
+    return wall, spent, rows, tur
+
+
+def ccblade_seconds_per_step(tur, repeats=20):
+    """Wall time of three CCBlade constructions and `distributedAeroLoads` calls (one per blade) from
+    the stations' current motion, s per communication step."""
+    import sys
+    sys.path.insert(0, str(ROOT / "tests"))
+    from wisdem.ccblade import ccblade
+    from test_aero import cc_rotor
+    rotor = tur.rotor
+    start = time.perf_counter()
+    for _ in range(repeats):
+        for r in tur.reads:
+            x = r["x"] - np.array([0.0, 0.0, turbine.HUB_HEIGHT])
+            cc = cc_rotor(ccblade, rotor, precone=-turbine.PRECONE, tilt=turbine.TILT,
+                          precurve=x @ tur.axis - (x @ tur.axis)[0], presweep=np.zeros(len(rotor.r)))
+            cc.distributedAeroLoads(11.4, tur.omega * 30 / math.pi, math.degrees(tur.pitch), math.degrees(r["rotor.azimuth"]))
+    return (time.perf_counter() - start) / repeats
 
 
 def main():
@@ -55,7 +79,7 @@ def main():
     a = ap.parse_args()
     results = {}
     for dt in (0.02, 0.01):
-        wall, spent, rows = run(a.t_end, dt)
+        wall, spent, rows, tur = run(a.t_end, dt)
         last = rows[-int(round(20.0 / dt)):]
         results[dt] = (np.mean([r["gen_power"] for r in last]), np.mean([r["tip_oop_1"] for r in last]))
         other = wall - sum(spent.values())
@@ -64,6 +88,10 @@ def main():
         for k in ("FMU", "aerodynamics", "controller"):
             print(f"  {k:<13} {spent[k]:7.2f} s  {100 * spent[k] / wall:5.1f} %")
         print(f"  {'master':<13} {other:7.2f} s  {100 * other / wall:5.1f} %")
+        if dt == 0.02:
+            cc = ccblade_seconds_per_step(tur) * len(rows)
+            wall_cc = wall - spent["aerodynamics"] + cc
+            print(f"  with CCBlade in the loop instead: aerodynamics {cc:.1f} s, {a.t_end / wall_cc:.2f} x real time")
     (p1, d1), (p2, d2) = results[0.02], results[0.01]
     print(f"halving dt: mean generator power over the last 20 s {p1 / 1e6:.4f} -> {p2 / 1e6:.4f} MW "
           f"({p2 / p1 - 1:+.2e}), mean tip out-of-plane {d1:.4f} -> {d2:.4f} m ({d2 / d1 - 1:+.2e})")

@@ -3,6 +3,7 @@
 pub mod config;
 pub mod outputs;
 mod speed_range;
+mod step_turn;
 
 pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad, StationLoadFrame, MAX_PRECONE, MAX_STATIONS};
 pub use outputs::{Diagnostics, FrameOutput, Outputs, StationOutput};
@@ -29,6 +30,8 @@ pub struct Scene {
     messages: Vec<String>,
     /// Where the reduced model's constant modes hold (`speed_range`); none for a full FE model.
     speed: Option<speed_range::SpeedWatch>,
+    /// Whether the warning that the rotor turns too far a step (`step_turn`) was logged.
+    turn_warned: bool,
     /// Work storage of `outputs` for the boundary nodes (`Model::fill_ends`), so that reading the
     /// outputs allocates nothing (`Model::ends` allocated three vectors a call).
     ends: std::cell::RefCell<crate::assembly::Ends>,
@@ -288,7 +291,7 @@ impl Scene {
         for (k, note) in table.notes.iter().enumerate() {
             messages.insert(1 + k, format!("blade: {note}"));
         }
-        let mut scene = Scene { cfg: cfg.clone(), sys, state, table, messages, speed: None, ends: Default::default() };
+        let mut scene = Scene { cfg: cfg.clone(), sys, state, table, messages, speed: None, turn_warned: false, ends: Default::default() };
         if let Some(mut w) = speed {
             if let Some(m) = w.at_own_speed(&scene) {
                 scene.messages.push(m);
@@ -520,10 +523,13 @@ impl Scene {
                 Ok(n) => n,
                 Err(SolverError::Step { time, reason }) => {
                     let speed = self.rotor_speed(cur.as_ref().unwrap_or(&self.state));
-                    let reason = match self.speed_note(speed) {
+                    let mut reason = match self.speed_note(speed) {
                         Some(note) => format!("{reason}; {note}"),
                         None => reason,
                     };
+                    if let Some(note) = step_turn::note(&self.cfg, speed) {
+                        reason = format!("{reason}; {note}");
+                    }
                     return Err(SolverError::Step { time, reason });
                 }
                 Err(e) => return Err(e),
@@ -547,9 +553,15 @@ impl Scene {
         self.update_azimuth(&mut s);
         let old = std::mem::replace(&mut self.state, s);
         self.sys.recycle(old);
-        if self.speed.is_some() {
+        if self.speed.is_some() || !self.turn_warned {
             let speed = self.rotor_speed(&self.state);
-            self.check_speed(speed);
+            if self.speed.is_some() {
+                self.check_speed(speed);
+            }
+            if !self.turn_warned && let Some(note) = step_turn::note(&self.cfg, speed) {
+                self.turn_warned = true;
+                self.messages.push(format!("warning: {note}"));
+            }
         }
         Ok(())
     }

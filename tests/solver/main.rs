@@ -30,4 +30,5 @@ mod rotor;
 mod scaling;
 mod section5;
 mod spin;
+mod step_turn;
 mod nrel5mw_modes;

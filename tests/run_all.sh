@@ -12,18 +12,25 @@ failed=()
 venv_log="$(mktemp)"
 bash tests/setup_venv.sh > "$venv_log" 2>&1 &
 venv_pid=$!
-trap 'kill "$venv_pid" 2>/dev/null; rm -f "$venv_log"' EXIT
+# The FMU builds (release profile) while the Rust tests build and run (their own profile, Cargo.toml's
+# `fasttest`: release optimizations without LTO, parallel code generation; cargo locks each profile's
+# directory apart). The release build's single code-generation unit and LTO leave a core idle for much
+# of it: one after the other the two took 3 min 47 s and 3 min 35 s of CI's time.
+fmu_log="$(mktemp)"
+cargo run --release -p fmu-build > "$fmu_log" 2>&1 &
+fmu_pid=$!
+trap 'kill "$venv_pid" "$fmu_pid" 2>/dev/null; rm -f "$venv_log" "$fmu_log"' EXIT
+
+echo "== cargo test --workspace --profile fasttest (the FMU builds alongside)"
+cargo test --workspace --profile fasttest || failed+=("cargo test")
 
 echo "== building the FMU (cargo run --release -p fmu-build)"
-if ! cargo run --release -p fmu-build; then
+if ! wait "$fmu_pid"; then
+    cat "$fmu_log"
     echo "run_all: building the FMU failed" >&2
     exit 1
 fi
-
-# The tests build with their own profile (Cargo.toml: `fasttest`, release optimizations without LTO,
-# parallel code generation); the FMU above and the benchmark keep the release profile.
-echo "== cargo test --workspace --profile fasttest"
-cargo test --workspace --profile fasttest || failed+=("cargo test")
+cat "$fmu_log"
 
 echo "== python environment (set up alongside the builds)"
 if ! wait "$venv_pid"; then

@@ -152,3 +152,28 @@ fn lazy_frame_updates_keep_the_energy_at_small_steps() {
         }
     }
 }
+
+/// Issue 18's moderate-amplitude free vibration (the paper's blade clamped, a 1e4 N tip force for the
+/// first 0.2 s, then free, tip 0.39 m; Δt = 5e-3 s) with the frames held where they start: the linear
+/// substructures in fixed frames under the trapezoidal rule conserve E_kin + E_strain − W_ext over
+/// 2-10 s to round-off (measured 6e-15 fixed-fixed, 7e-13 full FE; within 1e-10 asked), so the drift
+/// with the frames updated every step (2.5e-4 and 3.6e-4, the issue asks 1e-4; docs/method.md) is
+/// the frames' motion, not the integrator's or the substructures' own.
+#[test]
+fn held_frames_keep_the_moderate_free_vibration_energy_to_round_off() {
+    for base in [SceneConfig::default(), SceneConfig::full_fe()] {
+        let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, damping_ratio: 0.0, alpha: 0.0, dt: 0.005, update_frames: false, ..base };
+        let mut s = Scene::new(&cfg).unwrap();
+        let (mut lo, mut hi, mut e) = (f64::INFINITY, f64::NEG_INFINITY, 0.0);
+        for k in 1..=500 {
+            let t = k as f64 * 0.02;
+            s.advance(0.02, &Inputs { f_ext: if t <= 0.2 + 1e-9 { [1e4, 0.0, 0.0] } else { [0.0; 3] }, ..Inputs::default() }).unwrap();
+            let o = s.outputs();
+            if t >= 2.0 {
+                let b = o.kinetic_energy + o.strain_energy - o.external_work;
+                (lo, hi, e) = (lo.min(b), hi.max(b), o.kinetic_energy + o.strain_energy);
+            }
+        }
+        assert!((hi - lo) / e < 1e-10, "{:?}: energy drift {:.3e} with the frames held", cfg.reduction, (hi - lo) / e);
+    }
+}

@@ -150,3 +150,27 @@ fn nrel5mw_reduced_models_against_full() {
         assert!(e[0] > e_paper[0] && e[2] > e_paper[2], "auto {tol}: {e:?} against the paper's counts {e_paper:?}");
     }
 }
+
+/// Which `modes_omega` for the NREL 5-MW blade (issue 18): over its operating speeds it does not matter.
+/// With the modes built at 0, 0.6, 1.267 (rated) or 2 rad/s, the default model's 4 lowest fixed-base
+/// frequencies at 0 to 2.5 rad/s are within 1e-3 of the full FE model's, from both models' modal
+/// analyses (measured 4.2e-4 to 4.9e-4 by the speed watch's estimate, which the modal analyses confirm
+/// here at the corners): the blade is stiff against its centrifugal load (the uniform blade of
+/// `modes_speed.rs` at 12 rad/s is not), so the default, |rotor_speed0|, holds from standstill to
+/// twice rated.
+#[test]
+fn modes_omega_does_not_matter_over_the_operating_speeds() {
+    let full = Scene::new(&base(2, 10, Reduction::Full, "", 0.01)).unwrap();
+    for mo in [0.0, 0.6, OMEGA, 2.0] {
+        let s = Scene::new(&SceneConfig { modes_omega: Some(mo), ..base(2, 10, Reduction::FixedFixed, "", 0.01) }).unwrap();
+        for w in [0.0, 0.8, OMEGA, 2.5] {
+            let est = s.reduced_frequency_error(w).unwrap().unwrap();
+            assert!(est < 1e-3, "modes at {mo} rad/s, Ω = {w}: estimated frequency error {est:.3e}");
+            if (mo == 0.0 || mo == 2.0) && (w == 0.0 || w == 2.5) {
+                let (f, r) = (full.fixed_base_modes(w).unwrap().0, s.fixed_base_modes(w).unwrap().0);
+                let act = f.iter().zip(&r).take(4).map(|(f, r)| (r / f - 1.0).abs()).fold(0.0, f64::max);
+                assert!(act < 1e-3, "modes at {mo} rad/s, Ω = {w}: frequency error {act:.3e} from the modal analyses");
+            }
+        }
+    }
+}

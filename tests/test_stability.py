@@ -13,7 +13,8 @@ The cells (the map as of the study's first run, full FE and the paper's fixed-fi
 and from the generalized-alpha panels (integrator = 1, docs/study/stability_ga.png):
 - full FE at twice the rotor speed, rho_inf = 0.852, dt = 0.2: Newton fails at about 25 s;
 - fixed-fixed at twice the rotor speed, rho_inf = 0.8, dt = 0.2: Newton fails at about 29 s;
-- fixed-fixed, rho_inf = 1 (the trapezoidal rule), dt = 0.005: completes, 23 % off the reference.
+- fixed-fixed, rho_inf = 1 (the trapezoidal rule), dt = 0.005: completes (23 % off the reference in
+  root F1 before the trapezoidal rule's root loads became its consistent multipliers; 0.25 % now).
 Which of the two outcomes a cell has may change as the solver improves; the contract does not.
 """
 

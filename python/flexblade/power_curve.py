@@ -26,7 +26,7 @@ import time
 
 import numpy as np
 
-from .batch.batch import _atomic_write, _client, _exclusive, fmu_sha256
+from .batch.batch import Layout, _atomic_write, _client, _exclusive, fmu_sha256
 
 MAGIC = "# flexblade_turbine "
 SUMMARY = ["wind", "rotor_speed", "pitch", "gen_power", "aero_power", "thrust", "tip_oop", "root_M_flap"]
@@ -88,7 +88,6 @@ def means(rows, window):
 def power_curve(fmu, winds, t_end, out, window=60.0, workers=None, progress=False, **kw):
     """Runs every wind speed of `winds` that has no result yet; writes power_curve.csv and .png. Returns
     (summary rows, {wind: message} of the failed runs, the number of runs made now)."""
-    from . import turbine
     out = pathlib.Path(out)
     runs = out / "runs"
     runs.mkdir(parents=True, exist_ok=True)
@@ -96,7 +95,7 @@ def power_curve(fmu, winds, t_end, out, window=60.0, workers=None, progress=Fals
     sha = fmu_sha256(pathlib.Path(fmu).read_bytes())
     kw = dict(kw)
     kw.pop("progress", None)
-    with _exclusive(_Layout(out)):
+    with _exclusive(Layout(out)):
         todo = [w for w in winds if _outcome(runs, w, _key(w, t_end, kw, sha)) is None]
         if todo:
             _run(fmu, todo, t_end, kw, sha, runs, workers, progress)
@@ -115,13 +114,8 @@ def power_curve(fmu, winds, t_end, out, window=60.0, workers=None, progress=Fals
             wr.writerow({k: repr(v) for k, v in r.items()})
         _atomic_write(out / "power_curve.csv", buf.getvalue())
         if summary:
-            plot(summary, out / "power_curve.png", turbine)
+            plot(summary, out / "power_curve.png")
     return summary, failed, len(todo)
-
-
-class _Layout:
-    def __init__(self, out):
-        self.out = out
 
 
 def _outcome(runs, wind, key):
@@ -174,7 +168,7 @@ def _run(fmu, todo, t_end, kw, sha, runs, workers, progress):
             bar.close()
 
 
-def plot(summary, path, turbine):
+def plot(summary, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

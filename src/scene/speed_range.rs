@@ -67,6 +67,20 @@ impl SpeedWatch {
         })
     }
 
+    /// How far beyond the known range a speed may lie and still count as in it, rad/s: 1e-3 of
+    /// modes_omega (or of 1 rad/s). Before the first step the range is the point modes_omega, and a
+    /// speed equal to it give or take round-off was blamed for a failed first step ("1.190 rad/s is
+    /// outside [1.190, 1.190]", the turbine at 10 m/s); a round-off excess no longer probes the range
+    /// either.
+    fn margin(&self) -> f64 {
+        1e-3 * self.modes_omega.abs().max(1.0)
+    }
+
+    /// Whether a speed lies outside the known range by more than `margin`.
+    fn outside(&self, omega: f64) -> bool {
+        omega > self.good.1 + self.margin() || omega < self.good.0 - self.margin()
+    }
+
     fn meets(&self, scene: &Scene, omega: f64) -> bool {
         let model = &scene.sys.model;
         self.estimates.set(self.estimates.get() + 1);
@@ -126,16 +140,16 @@ impl Scene {
         // Once an edge is known on a side (good and bad within 1 % of the interval), that side is not
         // probed again: a speed between them kept probing below the known bad speed, and bisecting
         // anew, at every step (issue 18's soft-torsion blade: 8 estimates a step over its speed-up).
-        if omega > w.good.1 && w.bad.1.is_none() {
+        if omega > w.good.1 + w.margin() && w.bad.1.is_none() {
             // Probe beyond the speed, so that a slowly rising speed does not probe at every step.
             let target = (1.25 * omega).max(omega + 0.1 * w.modes_omega.max(1.0));
             (w.good.1, w.bad.1) = w.probe(self, w.good.1, target);
         }
-        if omega < w.good.0 && w.bad.0.is_none() {
+        if omega < w.good.0 - w.margin() && w.bad.0.is_none() {
             let target = (0.8 * omega - 0.1 * w.modes_omega.max(1.0)).max(0.0);
             (w.good.0, w.bad.0) = w.probe(self, w.good.0, target);
         }
-        if !w.warned && (omega > w.good.1 || omega < w.good.0) {
+        if !w.warned && w.outside(omega) {
             w.warned = true;
             self.messages.push(format!("warning: {}", w.note(omega)));
         }
@@ -144,17 +158,8 @@ impl Scene {
 
     /// Why a step may fail or be inaccurate at this rotor speed, if it lies outside the reduced
     /// model's accurate range.
-    /// A speed within 1e-3 of the range (relative to modes_omega, or 1 rad/s) counts as in it: before
-    /// the first step the range is the point modes_omega, and a first step that failed at that speed
-    /// give or take round-off was blamed on the speed ("1.190 rad/s is outside [1.190, 1.190]").
     pub(super) fn speed_note(&self, omega: f64) -> Option<String> {
-        self.speed
-            .as_ref()
-            .filter(|w| {
-                let margin = 1e-3 * w.modes_omega.abs().max(1.0);
-                w.tolerance < 1.0 && (omega.abs() > w.good.1 + margin || omega.abs() < w.good.0 - margin)
-            })
-            .map(|w| w.note(omega.abs()))
+        self.speed.as_ref().filter(|w| w.tolerance < 1.0 && w.outside(omega.abs())).map(|w| w.note(omega.abs()))
     }
 }
 

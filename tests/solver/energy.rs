@@ -177,3 +177,80 @@ fn held_frames_keep_the_moderate_free_vibration_energy_to_round_off() {
         assert!((hi - lo) / e < 1e-10, "{:?}: energy drift {:.3e} with the frames held", cfg.reduction, (hi - lo) / e);
     }
 }
+
+/// The power that the semi-discrete model's own non-conservative terms put into the moderate free
+/// vibration (the geometric stiffness off), W: (1) the linear substructure in a turning frame: its
+/// elastic forces K u, fixed to the frame, do work on the frame's turning of the deformation,
+/// −Σ (K u)ᵀ P (ω × u) over the nodes' translations (P the coordinates' projection, the identity for
+/// an FE body); with the frame following a body that moves as a rigid body this is zero only to
+/// first order in u; (2) the joints' rotation rows put their multipliers on the nodes' spins, not
+/// on the rows' gradients with respect to φ (`RowEval::forces`, chosen so that the angular momentum
+/// is kept), and do the work λ (forces − grads)·(u̇, φ̇) on the motion that the rows allow.
+fn model_power(s: &Scene) -> f64 {
+    use nalgebra::Vector3;
+    let (st, m) = (s.state(), &s.system().model);
+    let mut p = 0.0;
+    for (k, b) in m.bodies.iter().enumerate() {
+        let (omega, z) = (st.frames[k].omega, m.body_slice(k, &st.z));
+        let y = b.to_fe(z);
+        let mut turned = vec![0.0; y.len()];
+        for j in 0..y.len() / 6 {
+            let u = Vector3::new(y[6 * j], y[6 * j + 1], y[6 * j + 2]);
+            turned[6 * j..6 * j + 3].copy_from_slice(omega.cross(&u).as_slice());
+        }
+        let mut pt = vec![0.0; z.len()];
+        b.from_fe(&turned, &mut pt);
+        p -= (0..z.len()).map(|i| pt[i] * (0..z.len()).map(|j| b.ke.get(i, j) * z[j]).sum::<f64>()).sum::<f64>();
+    }
+    let hub = st.hub_pose();
+    for i in 0..m.n_constraints() {
+        let e = m.eval_row(i, &st.frames, &st.z, &hub);
+        for (slot, (end, grad)) in e.grads.iter().enumerate() {
+            let Some(end) = *end else { continue };
+            let rates = m.body_slice(end.body, &st.zd);
+            p -= st.lam[i] * (0..6).map(|r| (e.forces[slot][r] - grad[r]) * m.observer(end).value(r, rates)).sum::<f64>();
+        }
+    }
+    p
+}
+
+/// Issue 18's moderate free vibration at α = 0 without the geometric stiffness, full FE model:
+/// (largest change over 2-6 s of E_kin + E_strain − W_ext, the same less the work of `model_power`),
+/// both over the energy.
+fn moderate_balance(substructures: usize, elements: usize, dt: f64) -> (f64, f64) {
+    let base = SceneConfig::full_fe();
+    let cfg = SceneConfig { root_joint: RootJoint::Clamped, scene_load: false, damping_ratio: 0.0, alpha: 0.0, dt, substructures, elements, geometric_stiffness: false, ..base };
+    let mut s = Scene::new(&cfg).unwrap();
+    let (mut raw, mut closed) = ((f64::INFINITY, f64::NEG_INFINITY), (f64::INFINITY, f64::NEG_INFINITY));
+    let (mut work, mut p0, mut e) = (0.0, model_power(&s), 0.0);
+    for k in 1..=(6.0 / dt).round() as usize {
+        let t = k as f64 * dt;
+        s.advance(dt, &Inputs { f_ext: if t <= 0.2 + 1e-9 { [1e4, 0.0, 0.0] } else { [0.0; 3] }, ..Inputs::default() }).unwrap();
+        let p1 = model_power(&s);
+        work += 0.5 * (p0 + p1) * dt;
+        p0 = p1;
+        let o = s.outputs();
+        if t >= 2.0 {
+            let b = o.kinetic_energy + o.strain_energy - o.external_work;
+            raw = (raw.0.min(b), raw.1.max(b));
+            closed = (closed.0.min(b - work), closed.1.max(b - work));
+            e = o.kinetic_energy + o.strain_energy;
+        }
+    }
+    ((raw.1 - raw.0) / e, (closed.1 - closed.0) / e)
+}
+
+/// The α = 0 energy drift of the moderate free vibration with the frames moving (2.5e-4 fixed-fixed,
+/// 3.6e-4 full FE on 2 × 10 elements at Δt = 5e-3 s; issue 18 asks 1e-4) is the model's, not the
+/// integrator's: with the work of the two terms of `model_power` taken out, the balance closes to a
+/// fraction of it for one, two and four substructures. Measured at Δt = 2.5e-3 s over 2-6 s:
+/// raw 2.3e-3, 2.2e-4, 3.7e-4 (1 × 20, 2 × 10, 4 × 5; the turning frame dominates one long
+/// substructure, the joints many short ones), closed 9.6e-5, 1.0e-5, 1.5e-5. Asked: closed within
+/// 1.5e-4 and within a fifth of the raw drift.
+#[test]
+fn the_free_vibration_energy_drift_is_the_work_of_the_frames_and_the_joints() {
+    for (ns, ne) in [(1, 20), (2, 10), (4, 5)] {
+        let (raw, closed) = moderate_balance(ns, ne, 2.5e-3);
+        assert!(closed < 1.5e-4 && closed < 0.2 * raw, "{ns} x {ne} substructures: drift {raw:.3e}, {closed:.3e} with the model's own work out");
+    }
+}

@@ -273,3 +273,52 @@ def test_aerodynamic_damping_of_the_flap_mode(fmu_path):
     c = (normal(vx + 0.1) - normal(vx - 0.1)) / 0.2
     z_qs = np.sum(c * phi ** 2) / (2 * w0 * np.sum(m * phi ** 2))
     assert z - z0 == pytest.approx(z_qs, rel=0.15), (z, z0, z_qs, w)
+
+
+def _torsional_stiffness():
+    """(η, G J) of the BeamDyn blade deck the FMU ships (K66 of each station's 6 × 6 stiffness matrix)."""
+    path = turbine.ROOT / "resources" / "nrel5mw" / "NRELOffshrBsline5MW_BeamDyn_Blade.dat"
+    lines = path.read_text().splitlines()
+    k = next(i for i, ln in enumerate(lines) if "Distributed Properties" in ln) + 1
+    eta, gj = [], []
+    while k < len(lines):
+        if len(lines[k].split()) == 1:
+            eta.append(float(lines[k]))
+            gj.append(float(lines[k + 6].split()[5]))
+            k += 14
+        else:
+            k += 1
+    return np.array(eta), np.array(gj)
+
+
+def test_elastic_twist_at_24_m_s_is_the_quasi_static_torsion(fmu_path):
+    """Why the flexible rotor runs 1.2° below the rigid rotor's pitch at 24 m/s (benches/turbine_checks.py;
+    with the torsion 1e4 times stiffer and flap and edge flexible the gap is 0.014°): the blades twist
+    towards feather under the aerodynamic pitching moment and the aerodynamic centre's arm. At fixed
+    speed and pitch (12.1 rpm, 22° to feather, no gravity or tilt, 4 s), each blade's elastic twist
+    read from the stations' orientations against the quasi-static θ(r) = ∫₀ʳ T(s) / G J(s) ds of the
+    station torques T about the blade axis and the deck's G J, at 70 % span and the tip, within 3 %
+    (measured −1.214° against −1.199° at 43 m, −2.893° against −2.905° at the tip, negative about the
+    blade axis being towards feather; the estimate leaves out the sections' own inertia)."""
+    tur = turbine.Turbine(fmu_path, turbine.Wind(24.0), 4.0, fixed_speed=RATED, fixed_pitch=math.radians(22.0), gravity=False, tilt=False)
+    try:
+        tur.run(lambda row: None)
+        _, Mb, _, _ = tur.aerodynamics(tur.t)
+        theta = tur.last_inflow[2]
+    finally:
+        tur.close()
+    eta, gj = _torsional_stiffness()
+    r = tur.rotor.r - turbine.HUB_RADIUS
+    length = r[-1]  # the last AeroDyn node is the tip, where the deck's η = 1 (61.5 m)
+    s = np.linspace(0.0, r[-1], 4001)
+    inv_gj = 1.0 / np.interp(s / length, eta, gj)
+    for b in range(3):
+        torque = np.array([Mb[b, r > x, 2].sum() for x in s])
+        f = torque * inv_gj
+        quasi_static = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(s))])
+        # θ is the station chord's angle in the inflow plane; a positive rotation about the blade axis lowers it.
+        twist = -(np.unwrap(theta[b]) - theta[b][0])
+        for i in (int(np.argmin(abs(r - 0.7 * length))), len(r) - 1):
+            want = np.interp(r[i], s, quasi_static)
+            assert abs(want) > math.radians(0.5), f"blade {b}: quasi-static twist {math.degrees(want):.3f}° at r = {r[i]:.1f} m"
+            assert twist[i] == pytest.approx(want, rel=0.03), f"blade {b} at r = {r[i]:.1f} m"

@@ -5,15 +5,7 @@ FMU2Slave) and integrates a rigid hub and drivetrain with a generator torque law
                                         [--dt 0.02] [--j-hub 0] [--k-gen 0] [--gravity 9.81]
                                         [--set name=value ...]
 
-Each blade runs on root_joint = 3 (the rotor speed prescribed through rotor_speed_in) with azimuth0 = 0,
-2π/3, 4π/3. Every communication step the master
-  1. reads each blade's torque on the hub about x̄1, τ_i = root.M1 + (r_root × root.F)_1,
-  2. solves the hub equation with the blades' rigid inertia I_b (output blade.inertia_x1) as the
-     interface Jacobian: (J_hub + Σ I_b) Ω̇ = T_gen(Ω) + Σ (τ_i + I_b Ω̇_prev), T_gen = −k_gen Ω²
-     (τ_i holds −I_b Ω̇_prev, the blade's inertial reaction to the last step's acceleration; the
-     plain explicit exchange J_hub Ω̇ = T_gen + Σ τ_i is an unstable algebraic loop for small J_hub),
-  3. sends Ω_{n+1} = Ω_n + h Ω̇ to all three blades (each interpolates it linearly over the step) and
-     steps them.
+The master and its hub equation are described in `flexblade.rotor` (python/flexblade/rotor.py).
 It writes out/rotor3.csv and out/rotor3.png (rotor speed, the three root flap moments, the hub force).
 """
 

@@ -200,7 +200,7 @@ fn model_power(s: &Scene) -> f64 {
         }
         let mut pt = vec![0.0; z.len()];
         b.from_fe(&turned, &mut pt);
-        p -= (0..z.len()).map(|i| pt[i] * (0..z.len()).map(|j| b.ke.get(i, j) * z[j]).sum::<f64>()).sum::<f64>();
+        p -= b.ke.quad(&pt, z);
     }
     let hub = st.hub_pose();
     for i in 0..m.n_constraints() {

@@ -23,6 +23,11 @@ pub struct PaddedMat {
 }
 
 impl PaddedMat {
+    /// The stored values, column by column (`ld` entries each).
+    pub fn values(&self) -> &[f64] {
+        &self.val
+    }
+
     pub fn from_faer(a: MatRef<'_, f64>) -> Self {
         let (rows, cols) = (a.nrows(), a.ncols());
         let ld = rows.div_ceil(4) * 4;
@@ -179,8 +184,10 @@ unsafe fn block_avx<const C: usize, const Q: usize>(val: &[f64], ld: usize, r0: 
     }
 }
 
+/// `PaddedMat::mul_cols`' kernel, public for the tests of both compilations.
+#[doc(hidden)]
 #[inline(always)]
-fn mul_cols_imp<const FMA: bool, const C: usize>(val: &[f64], ld: usize, x: [&[f64]; C], out: &mut [f64]) {
+pub fn mul_cols_imp<const FMA: bool, const C: usize>(val: &[f64], ld: usize, x: [&[f64]; C], out: &mut [f64]) {
     let mut r0 = 0;
     while r0 + 12 <= ld {
         block::<FMA, C, 3>(val, ld, r0, x, out);
@@ -275,67 +282,5 @@ unsafe fn gemv_block_avx<const Q: usize>(val: &[f64], ld: usize, r0: usize, x: &
     for k in 0..Q {
         // SAFETY: r0 + 4Q ≤ ld ≤ out.len().
         unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(r0 + 4 * k), acc[k]) };
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use faer::Mat;
-
-    /// `add_transpose_mul8` against plain sums for 1 to 8 rows (ld 4 and 8) and column counts with every
-    /// tail of the four-column blocks, adding into what out holds.
-    #[test]
-    fn transpose_product_agrees_with_plain_sums() {
-        for rows in 1..=8 {
-            for cols in [1, 3, 4, 5, 15, 18, 66] {
-                let a = Mat::from_fn(rows, cols, |i, j| ((i * 31 + j * 17) as f64 * 0.37).sin());
-                let p = PaddedMat::from_faer(a.as_ref());
-                let c: Vec<f64> = (0..rows).map(|i| (i as f64 * 0.7).cos()).collect();
-                let mut out: Vec<f64> = (0..cols).map(|j| j as f64).collect();
-                p.add_transpose_mul8(&c, &mut out);
-                for j in 0..cols {
-                    let want = j as f64 + (0..rows).map(|i| c[i] * a[(i, j)]).sum::<f64>();
-                    assert!((out[j] - want).abs() <= 1e-14 * rows as f64, "{rows} x {cols}, column {j}: {} vs {want}", out[j]);
-                }
-            }
-        }
-    }
-
-    /// Against faer's product, for row counts around the register blocks (every remainder of 4 and
-    /// every block of 1 to 6 registers for two and three columns) and both compilations.
-    #[test]
-    fn agrees_with_faer() {
-        for (rows, cols) in [(1, 1), (4, 3), (7, 5), (10, 6), (15, 66), (18, 66), (66, 15), (66, 18), (13, 7), (25, 2), (44, 44), (47, 44), (48, 5), (70, 9), (96, 3), (141, 4)] {
-            let a = Mat::from_fn(rows, cols, |i, j| ((i * 31 + j * 17) as f64 * 0.37).sin());
-            let x = Mat::from_fn(cols, 3, |i, c| ((i * 7 + c * 5) as f64 * 0.21).cos());
-            let want = &a * &x;
-            let p = PaddedMat::from_faer(a.as_ref());
-            let cols3: [Vec<f64>; 3] = std::array::from_fn(|c| (0..cols).map(|i| x[(i, c)]).collect());
-            let check = |out: &[f64], c_count: usize| {
-                for c in 0..c_count {
-                    for i in 0..p.ld() {
-                        let w = if i < rows { want[(i, c)] } else { 0.0 };
-                        assert!((out[c * p.ld() + i] - w).abs() <= 1e-13 * cols as f64, "{rows} x {cols}, ({i}, {c}): {} vs {w}", out[c * p.ld() + i]);
-                    }
-                }
-            };
-            let mut out = vec![f64::NAN; 3 * p.ld()];
-            p.mul_cols([&cols3[0], &cols3[1], &cols3[2]], &mut out);
-            check(&out, 3);
-            let mut out = vec![f64::NAN; 2 * p.ld()];
-            p.mul_cols([&cols3[0], &cols3[1]], &mut out);
-            check(&out, 2);
-            let mut out = vec![f64::NAN; 3 * p.ld()];
-            mul_cols_imp::<false, 3>(&p.val, p.ld, [&cols3[0], &cols3[1], &cols3[2]], &mut out);
-            check(&out, 3);
-            // One column, the stride-padded layout `gemv` reads.
-            let mut out = vec![f64::NAN; p.ld()];
-            gemv(&p.val, p.ld(), &cols3[1], &mut out);
-            for i in 0..p.ld() {
-                let w = if i < rows { want[(i, 1)] } else { 0.0 };
-                assert!((out[i] - w).abs() <= 1e-13 * cols as f64, "gemv {rows} x {cols}, row {i}: {} vs {w}", out[i]);
-            }
-        }
     }
 }

@@ -18,6 +18,24 @@ pub struct ProfileMatrix {
 }
 
 impl ProfileMatrix {
+    /// From its parts: `lo[i]` the first stored column of row i, `start[i]` the offset of its first
+    /// entry in `val` (`start[n]` the entry count).
+    #[doc(hidden)]
+    pub fn from_parts(n: usize, lo: Vec<usize>, start: Vec<usize>, val: Vec<f64>) -> Self {
+        assert!(lo.len() == n && start.len() == n + 1 && val.len() == start[n], "profile parts of inconsistent sizes");
+        ProfileMatrix { n, lo, start, val }
+    }
+
+    /// The stored values, row by row.
+    pub fn values(&self) -> &[f64] {
+        &self.val
+    }
+
+    /// The stored values, to be written in place.
+    pub fn values_mut(&mut self) -> &mut [f64] {
+        &mut self.val
+    }
+
     /// Zero matrix whose row i stores columns lo[i]..hi[i].
     pub fn zeros(lo: Vec<usize>, hi: &[usize]) -> Self {
         let n = lo.len();
@@ -274,15 +292,17 @@ impl ProfileMatrix {
 
 /// The kernels of the step, compiled twice: for the baseline and, chosen at run time, for AVX2 and
 /// FMA (the reduced bodies' dense 15 x 15 and 18 x 18 blocks: forming C and K and the residual's
-/// matrix-vector products were 34 % of the reduced Section 5 step in scalar code).
-mod simd {
+/// matrix-vector products were 34 % of the reduced Section 5 step in scalar code). Public, hidden, for
+/// the tests of both compilations (`tests/solver/unit/profile_simd.rs`).
+#[doc(hidden)]
+pub mod simd {
     #[inline(always)]
     fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
         if FMA { a.mul_add(b, c) } else { a * b + c }
     }
 
     #[inline(always)]
-    fn lincomb4_imp<const FMA: bool>(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
+    pub fn lincomb4_imp<const FMA: bool>(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
         let n = v.len();
         let (a0, a1, a2, a3) = (&a[0][..n], &a[1][..n], &a[2][..n], &a[3][..n]);
         // In four-element chunks so that the compiler keeps them in one vector register each.
@@ -309,7 +329,7 @@ mod simd {
     /// reduced once (a dot per row and term spent more on its reduction and tail than on the products
     /// of a reduced body's 15- or 18-entry rows).
     #[inline(always)]
-    fn row_products_imp<const FMA: bool, F: FnMut(usize, f64)>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, emit: &mut F) {
+    pub fn row_products_imp<const FMA: bool, F: FnMut(usize, f64)>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, emit: &mut F) {
         let reduce = |a: [f64; 4], tail: f64| (a[0] + a[2]) + (a[1] + a[3]) + tail;
         let mut i = 0;
         while i < n {
@@ -365,20 +385,25 @@ mod simd {
         }
     }
 
+    /// Whether the CPU has AVX2 and FMA (the `_avx` compilations may then be called).
     #[cfg(target_arch = "x86_64")]
-    fn avx2_fma() -> bool {
+    pub fn avx2_fma() -> bool {
         std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
     }
 
+    /// # Safety
+    /// The CPU must have AVX2 and FMA (`avx2_fma`).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn lincomb4_avx(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
+    pub unsafe fn lincomb4_avx(v: &mut [f64], c: [f64; 4], a: [&[f64]; 4], first: bool) {
         lincomb4_imp::<true>(v, c, a, first)
     }
 
+    /// # Safety
+    /// The CPU must have AVX2 and FMA (`avx2_fma`).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn row_products_avx<F: FnMut(usize, f64)>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, emit: &mut F) {
+    pub unsafe fn row_products_avx<F: FnMut(usize, f64)>(n: usize, lo: &[usize], start: &[usize], t: [(&[f64], &[f64]); 3], terms: usize, emit: &mut F) {
         row_products_imp::<true, F>(n, lo, start, t, terms, emit)
     }
 
@@ -744,7 +769,7 @@ mod simd {
     }
 
     #[inline(always)]
-    fn band_quads_imp<const FMA: bool, const T: usize>(n: usize, lo: &[usize], start: &[usize], a: [&[f64]; T], x: &[f64], y: &[f64]) -> [f64; T] {
+    pub fn band_quads_imp<const FMA: bool, const T: usize>(n: usize, lo: &[usize], start: &[usize], a: [&[f64]; T], x: &[f64], y: &[f64]) -> [f64; T] {
         let mut out = [0.0; T];
         for i in 0..n {
             let (s, e, c) = (start[i], start[i + 1], lo[i]);
@@ -831,178 +856,5 @@ mod simd {
             return unsafe { lincomb4_avx(v, c, a, first) };
         }
         lincomb4_imp::<false>(v, c, a, first)
-    }
-
-    #[cfg(test)]
-    mod tests {
-        use super::*;
-
-        /// Both compilations against plain sums, on rows whose lengths cover every tail (0-3).
-        #[test]
-        fn both_compilations_agree_with_plain_sums() {
-            // Rows in runs of five with equal columns (a block of four and a single), every tail length.
-            for n in [11, 12, 15] {
-                check(n);
-            }
-        }
-
-        /// The dense kernels (products, transposed products and xᵀ A y) against plain sums, for every
-        /// n mod 4 and fewer than four rows left.
-        #[test]
-        fn dense_kernel_agrees_with_plain_sums() {
-            for n in [1, 2, 3, 4, 5, 6, 7, 13, 15, 16, 17, 18, 20, 33, 35] {
-                let vals: Vec<Vec<f64>> = (0..3).map(|t| (0..n * n).map(|k| ((k * 7 + t * 3) % 13) as f64 - 6.0).collect()).collect();
-                let xs: Vec<Vec<f64>> = (0..3).map(|t| (0..n).map(|j| (j as f64 + t as f64).sin()).collect()).collect();
-                let t = [(&vals[0][..], &xs[0][..]), (&vals[1][..], &xs[1][..]), (&vals[2][..], &xs[2][..])];
-                let mut y = vec![1.0; n];
-                if !dense_mul_add3(n, t, -2.0, &mut y) {
-                    return;
-                }
-                for i in 0..n {
-                    let want = 1.0 - 2.0 * (0..3).map(|k| (0..n).map(|j| vals[k][i * n + j] * xs[k][j]).sum::<f64>()).sum::<f64>();
-                    assert!((y[i] - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, row {i}: {} vs {want}", y[i]);
-                }
-                // The transposed products, by the column kernel up to n = 20 and the plain loop past it;
-                // y past n untouched.
-                let mut y = vec![1.0; n + 3];
-                let mats: Vec<crate::profile::ProfileMatrix> =
-                    vals.iter().map(|v| crate::profile::ProfileMatrix { n, lo: vec![0; n], start: (0..=n).map(|i| i * n).collect(), val: v.clone() }).collect();
-                crate::profile::ProfileMatrix::mul_add3_transposed(-2.0, (&mats[0], &xs[0]), (&mats[1], &xs[1]), (&mats[2], &xs[2]), &mut y);
-                for i in 0..n {
-                    let want = 1.0 - 2.0 * (0..3).map(|k| (0..n).map(|j| vals[k][j * n + i] * xs[k][j]).sum::<f64>()).sum::<f64>();
-                    assert!((y[i] - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, transposed row {i}: {} vs {want}", y[i]);
-                }
-                assert!(y[n..].iter().all(|v| *v == 1.0), "n = {n}: wrote past n");
-                let q = dense_quad(n, &vals[1], &xs[0], &xs[2]).expect("the features, as above");
-                let qs = dense_quads::<3>(n, [&vals[0], &vals[1], &vals[2]], &xs[0], &xs[2]).expect("the features");
-                for (t, q) in [(1, q), (0, qs[0]), (1, qs[1]), (2, qs[2])] {
-                    let want: f64 = (0..n).map(|i| xs[0][i] * (0..n).map(|j| vals[t][i * n + j] * xs[2][j]).sum::<f64>()).sum();
-                    assert!((q - want).abs() <= 1e-12 * want.abs().max(1.0), "n = {n}, term {t}: quad {q} vs {want}");
-                }
-            }
-        }
-
-        fn check(n: usize) {
-            let lo: Vec<usize> = (0..n).map(|i| i / 5).collect();
-            let mut start = vec![0];
-            for i in 0..n {
-                start.push(start[i] + n - lo[i]);
-            }
-            let m = start[n];
-            let vals: Vec<Vec<f64>> = (0..3).map(|t| (0..m).map(|k| ((k * 7 + t * 3) % 13) as f64 - 6.0).collect()).collect();
-            let xs: Vec<Vec<f64>> = (0..3).map(|t| (0..n).map(|j| (j as f64 + t as f64).sin()).collect()).collect();
-            let t = [(&vals[0][..], &xs[0][..]), (&vals[1][..], &xs[1][..]), (&vals[2][..], &xs[2][..])];
-            let want: Vec<f64> = (0..n)
-                .map(|i| 1.0 - 2.0 * (0..3).map(|k| (lo[i]..n).map(|j| vals[k][start[i] + j - lo[i]] * xs[k][j]).sum::<f64>()).sum::<f64>())
-                .collect();
-            let c = [0.5, -1.5, 2.0, 3.0];
-            let want_lin: Vec<f64> = (0..m).map(|k| 1.0 + c[0] * vals[0][k] + c[1] * vals[1][k] + c[2] * vals[2][k] + c[3] * vals[0][k]).collect();
-            let mut runs: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
-            let mut y = vec![1.0; n];
-            row_products_imp::<false, _>(n, &lo, &start, t, 3, &mut |i, v| y[i] += -2.0 * v);
-            let mut v = vec![1.0; m];
-            lincomb4_imp::<false>(&mut v, c, [&vals[0], &vals[1], &vals[2], &vals[0]], false);
-            runs.push((y, v));
-            #[cfg(target_arch = "x86_64")]
-            if avx2_fma() {
-                let mut y = vec![1.0; n];
-                // SAFETY: the CPU has the features.
-                unsafe { row_products_avx(n, &lo, &start, t, 3, &mut |i, v| y[i] += -2.0 * v) };
-                let mut v = vec![1.0; m];
-                unsafe { lincomb4_avx(&mut v, c, [&vals[0], &vals[1], &vals[2], &vals[0]], false) };
-                runs.push((y, v));
-            }
-            // The forms xᵀ A_t y on this profile, both compilations, against plain sums.
-            let want_q: Vec<f64> = (0..3).map(|k| (0..n).map(|i| xs[0][i] * (lo[i]..n).map(|j| vals[k][start[i] + j - lo[i]] * xs[2][j]).sum::<f64>()).sum()).collect();
-            let mut forms = vec![band_quads_imp::<false, 3>(n, &lo, &start, [&vals[0], &vals[1], &vals[2]], &xs[0], &xs[2]), band_quads::<3>(n, &lo, &start, [&vals[0], &vals[1], &vals[2]], &xs[0], &xs[2])];
-            forms.push([want_q[0], band_quads::<1>(n, &lo, &start, [&vals[1]], &xs[0], &xs[2])[0], want_q[2]]);
-            forms.push([want_q[0], want_q[1], band_quads_imp::<false, 1>(n, &lo, &start, [&vals[2]], &xs[0], &xs[2])[0]]);
-            for q in &forms {
-                for (a, b) in q.iter().zip(&want_q) {
-                    assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "n = {n}: form {a} vs {b}");
-                }
-            }
-            for (y, v) in &runs {
-                for (a, b) in y.iter().zip(&want) {
-                    assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
-                }
-                for (a, b) in v.iter().zip(&want_lin) {
-                    assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
-                }
-            }
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn set_lincomb_is_the_sum_of_its_terms_and_overwrites_everything() {
-        // Against the term-by-term sum, for counts around the four-term passes; the target starts NaN.
-        let mats: Vec<ProfileMatrix> = (0..11)
-            .map(|t| {
-                let mut m = ProfileMatrix::beam_zeros(3);
-                for i in 0..m.dim() {
-                    let (lo, hi) = m.row_range(i);
-                    for j in lo..hi {
-                        m.add(i, j, ((i * 13 + j * 5 + t * 7) % 11) as f64 - 5.0);
-                    }
-                }
-                m
-            })
-            .collect();
-        for count in [0, 1, 3, 4, 5, 8, 11] {
-            let terms: Vec<(f64, &ProfileMatrix)> = mats[..count].iter().enumerate().map(|(t, m)| (0.5 + t as f64, m)).collect();
-            let mut out = mats[0].clone();
-            out.val.iter_mut().for_each(|v| *v = f64::NAN);
-            out.set_lincomb(&terms);
-            for i in 0..out.dim() {
-                let (lo, hi) = out.row_range(i);
-                for j in lo..hi {
-                    let want: f64 = terms.iter().map(|(c, m)| c * m.get(i, j)).sum();
-                    assert!((out.get(i, j) - want).abs() <= 1e-12 * want.abs().max(1.0), "{count} terms at ({i}, {j}): {} vs {want}", out.get(i, j));
-                }
-            }
-            // The one-pass sums (4 and 11 terms) are the passes of four's, bit for bit.
-            if count > 0 {
-                let mut passes = vec![f64::NAN; out.val.len()];
-                for (g, group) in terms.chunks(4).enumerate() {
-                    let c = |k: usize| group.get(k).map_or(0.0, |t| t.0);
-                    let a = |k: usize| group.get(k).map_or(&group[0].1.val[..], |t| &t.1.val[..]);
-                    simd::lincomb4(&mut passes, [c(0), c(1), c(2), c(3)], [a(0), a(1), a(2), a(3)], g == 0);
-                }
-                assert_eq!(passes, out.val, "{count} terms");
-            }
-        }
-    }
-
-    #[test]
-    fn kernels_agree_with_dense_algebra() {
-        let mut a = ProfileMatrix::beam_zeros(3);
-        let n = a.dim();
-        for i in 0..n {
-            let (lo, hi) = a.row_range(i);
-            for j in lo..hi {
-                a.add(i, j, (i * 31 + j * 7) as f64 % 5.0 - 2.0);
-            }
-        }
-        let x: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
-        let mut y = vec![1.0; n];
-        a.mul_add(2.0, &x, &mut y);
-        let d = a.to_dense();
-        for i in 0..n {
-            let s: f64 = (0..n).map(|j| d[(i, j)] * x[j]).sum();
-            assert!((y[i] - (1.0 + 2.0 * s)).abs() < 1e-12);
-        }
-        let t = a.transpose();
-        for i in 0..n {
-            for j in 0..n {
-                assert_eq!(t.get(i, j), a.get(j, i));
-            }
-        }
-        let q: f64 = (0..n).map(|i| x[i] * (0..n).map(|j| d[(i, j)] * x[j]).sum::<f64>()).sum();
-        assert!((a.quad(&x, &x) - q).abs() < 1e-12);
     }
 }

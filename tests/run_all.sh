@@ -21,8 +21,12 @@ cargo run --release -p fmu-build > "$fmu_log" 2>&1 &
 fmu_pid=$!
 trap 'kill "$venv_pid" "$fmu_pid" 2>/dev/null; rm -f "$venv_log" "$fmu_log"' EXIT
 
-echo "== cargo test --workspace --profile fasttest (the FMU builds alongside)"
-cargo test --workspace --profile fasttest || failed+=("cargo test")
+# `--tests`: the test targets only. Plain `cargo test` also builds every example, and cargo schedules
+# them before the solver test crate, which then waits for a core; they are built next, on their own.
+echo "== cargo test --workspace --profile fasttest --tests (the FMU builds alongside)"
+cargo test --workspace --profile fasttest --tests || failed+=("cargo test")
+echo "== the examples compile (cargo build --workspace --profile fasttest --examples)"
+cargo build --workspace --profile fasttest --examples || failed+=("cargo build --examples")
 
 echo "== building the FMU (cargo run --release -p fmu-build)"
 if ! wait "$fmu_pid"; then

@@ -25,10 +25,12 @@ pub const CATEGORIES: [(Category, &str, &str); 4] = [
     (Category::Error, "logStatusError", "The reason of every call that returns fmi2Error (always on unless switched off with fmi2SetDebugLogging)"),
 ];
 
-const CATEGORY_CSTR: [&std::ffi::CStr; 4] = [c"logCalls", c"logSolver", c"logStatusWarning", c"logStatusError"];
+/// The categories' names as C strings, in `CATEGORIES`' order.
+pub const CATEGORY_CSTR: [&std::ffi::CStr; 4] = [c"logCalls", c"logSolver", c"logStatusWarning", c"logStatusError"];
 
 impl Category {
-    fn index(self) -> usize {
+    /// The category's place in `CATEGORIES`.
+    pub fn index(self) -> usize {
         self as usize
     }
     pub fn name(self) -> &'static str {
@@ -48,6 +50,11 @@ pub struct Logger {
 }
 
 impl Logger {
+    /// Whether messages of category `c` are passed to the importer.
+    pub fn is_enabled(&self, c: Category) -> bool {
+        self.enabled[c.index()]
+    }
+
     /// `functions` may be null (then nothing is logged).
     ///
     /// # Safety
@@ -128,24 +135,4 @@ impl Logger {
 /// A C string of `s`, with any interior NUL replaced.
 fn cstring(s: &str) -> CString {
     CString::new(s.replace('\0', "\u{FFFD}")).unwrap_or_default()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn categories_switch_by_name() {
-        let mut l = Logger::silent("x");
-        assert!(l.enabled[Category::Error.index()] && !l.enabled[Category::Calls.index()]);
-        l.set_debug_logging(true, &["logCalls"]).unwrap();
-        assert!(l.enabled[Category::Calls.index()] && !l.enabled[Category::Solver.index()]);
-        assert!(l.set_debug_logging(true, &["logNope"]).unwrap_err().contains("logNope"));
-        l.set_debug_logging(false, &[]).unwrap();
-        assert_eq!(l.enabled, [false; 4]);
-        for (i, (cat, name, _)) in CATEGORIES.iter().enumerate() {
-            assert_eq!(cat.index(), i);
-            assert_eq!(CATEGORY_CSTR[i].to_str().unwrap(), *name);
-        }
-    }
 }

@@ -482,7 +482,7 @@ fn coned_blade_bends_and_rings_as_the_linear_model() {
                 y.push(light.loads_and_motion().tip_flap);
             }
         }
-        let fitted = crate::rotating_frequencies::prony_frequencies(&y, 0.01, 10);
+        let fitted = super::rotating_frequencies::prony_frequencies(&y, 0.01, 10);
         let got = fitted.iter().copied().fold(f64::NAN, |b, x| if b.is_nan() || (x - modal).abs() < (b - modal).abs() { x } else { b });
         eprintln!("{reduction:?}: first flap {got:.5} rad/s against the modal analysis {modal:.5} ({:+.2e}); fitted {fitted:.4?}", got / modal - 1.0);
         assert!((got / modal - 1.0).abs() < 3e-3, "{reduction:?}: ringing at {got} against the modal {modal}");

@@ -1,6 +1,7 @@
 //! The solver's integration tests in one crate (one build and one link instead of one per file), a
-//! module per subject; `tests/no_alloc.rs` stays apart, since its counting global allocator would count
-//! the other tests' allocations.
+//! module per subject, and `unit`: the library's unit tests, a module per source file, kept here so
+//! that the library is compiled once rather than again in test mode. `tests/no_alloc.rs` stays apart,
+//! since its counting global allocator would count the other tests' allocations.
 
 mod bad_input;
 mod cantilever;
@@ -32,3 +33,4 @@ mod section5;
 mod spin;
 mod step_turn;
 mod nrel5mw_modes;
+mod unit;

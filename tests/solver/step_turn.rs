@@ -3,7 +3,7 @@
 //! as soon as the rotor turns more than 0.3 rad a step, and the step that fails says why and what to
 //! change instead of a bare Newton failure. At Δt = 0.02 s (0.24 rad a step) it runs and says nothing.
 
-use crate::robustness::{Method, Model, SceneKind, setup};
+use super::robustness::{Method, Model, SceneKind, setup};
 use flexblade::scene::{Scene, SceneConfig};
 
 /// Runs the fast rotation at `dt` (communication step `dt`) to 30 s or its failure: (warnings, the

@@ -13,6 +13,12 @@
 //! the classic a-posteriori estimate of component mode synthesis (e.g. Craig & Kurdila, Fundamentals
 //! of Structural Dynamics, 2006, Sec. 19.5). Cheap: per mode and substructure one dense solve of the
 //! FE substructure's size, no FE eigenproblem.
+//!
+//! A fixed-free substructure's error lies at its joined interface, where the constraint forces act
+//! and the residual is not known (issue 18's soft-torsion blade at 12 rad/s: the fixed-free 9 + 12
+//! model's first flap frequency 4.5 % high, 13.80 against 13.17 rad/s, the estimate 1e-4). A model
+//! with a fixed-free substructure is judged instead against the full FE model's own fixed-base
+//! modes, exactly, at the cost of one FE eigenproblem per speed judged.
 
 use crate::assembly::{HubPose, Model};
 use crate::frame::Frame;
@@ -43,12 +49,16 @@ pub struct SpeedCheck {
     bodies: Vec<Body>,
     /// How many of the lowest flexible fixed-base modes are judged.
     pub modes: usize,
+    /// The full FE model on the same substructures and joints, when the error is judged exactly (a
+    /// fixed-free substructure, whose error the interior residual does not see).
+    full: Option<Model>,
 }
 
 impl SpeedCheck {
     /// From the FE substructures `fe` (inner to outer, before reduction) and the model whose reduced
-    /// bodies carry their bases; None when no substructure is reduced.
-    pub fn new(fe: &[Substructure], model: &Model, modes: usize) -> Option<SpeedCheck> {
+    /// bodies carry their bases; None when no substructure is reduced. With `exact` (a fixed-free
+    /// substructure), the error is the full FE model's modal analysis against the reduced one's.
+    pub fn new(fe: &[Substructure], model: &Model, modes: usize, exact: bool) -> Option<SpeedCheck> {
         let nb = model.bodies.len();
         let bodies: Vec<Body> = model
             .bodies
@@ -68,7 +78,13 @@ impl SpeedCheck {
                 Some(Body { k, fe: fe[k].clone(), a: basis.a.clone(), interior, kept, m_rows, m_ii, m_phi })
             })
             .collect();
-        (!bodies.is_empty()).then_some(SpeedCheck { bodies, modes })
+        let full = exact.then(|| Model::new(fe.to_vec(), model.rows.clone()));
+        (!bodies.is_empty()).then_some(SpeedCheck { bodies, modes, full })
+    }
+
+    /// Whether the error is computed against the full FE model rather than estimated.
+    pub fn is_exact(&self) -> bool {
+        self.full.is_some()
     }
 
     /// The largest relative frequency error (ω_reduced / ω_FE − 1, estimated) of the lowest `modes`
@@ -84,6 +100,11 @@ impl SpeedCheck {
         // below the first flap mode, whose frequency the default model put 0.7 % high, the tenth 7 %).
         const MOST: usize = 12;
         let flexible: Vec<usize> = (0..freqs.len()).filter(|&j| freqs[j] > 1e-6 * top).enumerate().take_while(|&(rank, j)| rank < self.modes || (freqs[j] <= 3.0 * omega.abs() && rank < MOST)).map(|(_, j)| j).collect();
+        if let Some(full) = &self.full {
+            // Rayleigh-Ritz: the reduced model's j-th eigenvalue lies above the FE model's j-th.
+            let (fe, _) = crate::analysis::fixed_base_modes(full, frames, hub, omega, geometric_stiffness)?;
+            return Ok(flexible.iter().map(|&j| if fe[j] > 0.0 { (freqs[j] / fe[j] - 1.0).clamp(0.0, 1.0) } else { 1.0 }).fold(0.0, f64::max));
+        }
         // The stiffness's interior rows at this speed, once per body for all the modes judged.
         let k_rows: Vec<Mat<f64>> = self
             .bodies

@@ -284,7 +284,7 @@ impl Scene {
             hub_x: Vector3::zeros(),
             hub_theta: Vector3::zeros(),
         };
-        let speed = fe_bodies.as_ref().and_then(|fe| crate::cms::speed::SpeedCheck::new(fe, &model, speed_range::MODES)).map(|check| speed_range::SpeedWatch::new(check, state.frames.clone(), state.hub_pose(), omega_modes, cfg.modes.trim().eq_ignore_ascii_case("auto")));
+        let speed = fe_bodies.as_ref().and_then(|fe| crate::cms::speed::SpeedCheck::new(fe, &model, speed_range::MODES, reductions.contains(&Reduction::FixedFree))).map(|check| speed_range::SpeedWatch::new(check, state.frames.clone(), state.hub_pose(), omega_modes, cfg.modes.trim().eq_ignore_ascii_case("auto")));
         let mut sys = System::new(model, settings, load_point, stations, pulse);
         sys.initialize(&mut state, &StepInputs::default())?;
         messages.insert(0, format!("flexblade: {nb} substructure(s) x {ne} element(s), {n} DOF, {nc} constraints, blade {length} m, {:.1} kg, hub radius {hub} m, hub inertia {} kg m2", mass, cfg.hub_inertia));

@@ -59,8 +59,9 @@ impl SpeedWatch {
         (e > TOLERANCE).then(|| {
             self.warned = true;
             format!(
-                "warning: at modes_omega = {:.3} rad/s itself the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times that speed are estimated up to {:.2} % off the full FE model's (tolerance {:.0} %): keep more modes (modes, modes = auto)",
+                "warning: at modes_omega = {:.3} rad/s itself the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times that speed are {}up to {:.2} % off the full FE model's (tolerance {:.0} %): keep more modes (modes, modes = auto)",
                 self.modes_omega,
+                if self.check.is_exact() { "" } else { "estimated " },
                 100.0 * e,
                 100.0 * TOLERANCE
             )

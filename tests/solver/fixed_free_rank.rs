@@ -180,10 +180,13 @@ fn the_scene_warns_of_a_substructure_rigid_in_torsion() {
     let messages = |modes: &str, skip: bool| Scene::new(&SceneConfig { reduction: Reduction::FixedFree, modes: modes.into(), skip_torsion_modes: skip, ..SceneConfig::default() }).unwrap().take_messages();
     let m = messages("20,7", true);
     assert!(m.iter().any(|l| l.starts_with("warning: substructure 1:") && l.contains("rigid in torsion")), "{m:#?}");
-    // Torsion kept, 3 modes: B's reach is logged, without a warning.
+    // Torsion kept, 3 modes: B's reach is logged, without a warning about it; the warning there is
+    // the speed watch's, that 3 + 7 fixed-free modes put the fixed-base frequencies 22 % off the full
+    // FE model's (judged against it exactly since the interface error was found unseen, issue 18).
     let m = messages("3,7", false);
     assert!(m.iter().any(|l| l.starts_with("substructure 1:") && l.contains("in 3 direction(s)")), "{m:#?}");
-    assert!(!m.iter().any(|l| l.starts_with("warning")), "{m:#?}");
+    let warnings: Vec<&String> = m.iter().filter(|l| l.starts_with("warning")).collect();
+    assert!(warnings.len() == 1 && warnings[0].contains("keep more modes"), "{m:#?}");
     // The paper's 9 + 12: B moves freely, nothing to report.
     assert!(!messages("", false).iter().any(|l| l.contains("cannot move")));
 }

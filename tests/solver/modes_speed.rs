@@ -111,3 +111,38 @@ fn the_speed_watch_evaluates_a_few_estimates_per_run() {
         assert!(n <= 20, "{reduction:?}: the speed watch evaluated {n} estimates over a 10 s run");
     }
 }
+
+/// A fixed-free model's error lies at its joined interface, which the interior residual does not see
+/// (on the soft-torsion blade, G J = 1e5, at 12 rad/s the estimate read 1e-4 where the first flap
+/// frequency is 4.5 % high): it is judged against the full FE model's fixed-base modes. Against both
+/// models' modal analyses from two separately built scenes, the 4 lowest flexible modes and those
+/// below 3 Ω, index by index (Rayleigh-Ritz: the reduced model's lie above): equal to 1e-9, at 0, 6 and
+/// 12 rad/s, for G J = 1e7 and 1e5; and on the soft blade at its modes' speed the scene says so when it
+/// is built ("keep more modes").
+#[test]
+fn a_fixed_free_model_is_judged_against_the_full_model() {
+    for gj in [1e7, 1e5] {
+        let cfg = |reduction| {
+            let u = UniformBlade { length: 31.623, area: 0.1, i1: 0.1, i2: 0.01, k: gj / (1e10 / 2.6), twist: 0.0, e: 1e10, g: 1e10 / 2.6, rho: 1000.0 };
+            SceneConfig { blade: BladeSource::Uniform(u), reduction, modes_omega: Some(12.0), ..blade_scene(RootJoint::Clamped, reduction, None) }
+        };
+        let mut red = Scene::new(&cfg(Reduction::FixedFree)).unwrap();
+        let full = Scene::new(&cfg(Reduction::Full)).unwrap();
+        for omega in [0.0, 6.0, 12.0] {
+            let (fe, fr) = (full.fixed_base_modes(omega).unwrap().0, red.fixed_base_modes(omega).unwrap().0);
+            let top = fe.iter().copied().fold(0.0, f64::max);
+            let flexible: Vec<usize> = (0..fe.len()).filter(|&j| fe[j] > 1e-6 * top).collect();
+            let judged: Vec<usize> = flexible.iter().enumerate().take_while(|&(rank, &j)| rank < 4 || (fe[j] <= 3.0 * omega && rank < 12)).map(|(_, &j)| j).collect();
+            let actual = judged.iter().map(|&j| fr[j] / fe[j] - 1.0).fold(0.0, f64::max);
+            let error = red.reduced_frequency_error(omega).unwrap().unwrap();
+            eprintln!("G J = {gj:e}, Ω = {omega}: error {error:.4e}, from the two modal analyses {actual:.4e} ({} modes)", judged.len());
+            assert!((error - actual).abs() <= 1e-9, "G J = {gj:e}, Ω = {omega}: {error:e} against {actual:e}");
+        }
+        let warned = red.take_messages().into_iter().any(|m| m.starts_with("warning: at modes_omega = 12.000 rad/s itself") && m.contains("keep more modes"));
+        let at_12 = red.reduced_frequency_error(12.0).unwrap().unwrap();
+        assert_eq!(warned, at_12 > 0.01, "G J = {gj:e}: error {at_12:e} at its modes' speed, warned: {warned}");
+        if gj == 1e5 {
+            assert!(at_12 > 0.04, "the soft blade's fixed-free model at 12 rad/s: {at_12:e} (4.5 % measured in the time domain's frequency)");
+        }
+    }
+}

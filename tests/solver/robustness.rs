@@ -296,10 +296,10 @@ pub fn judge(scene: SceneKind, model: Model, rec: &Record, full: Option<&Record>
     // 3 Ω (its 10th fixed-base frequency 7 % high, the tip's flap response after the pulse 32-39 % off).
     // It must say so when it is built (the speed watch: "keep more modes"), and is not judged for
     // accuracy. The fixed-free 9 + 12 is 87-92 % off; its error is at the interface, which the watch's
-    // estimate does not see (its flap mode 4.5 % high, 13.80 against 13.17 rad/s, estimated 1e-4): it is
-    // judged only to run, bounded. `modes = "auto"`, which chooses for the flapwise loads (10 + 12), is
+    // estimate did not see (its flap mode 4.5 % high, 13.80 against 13.17 rad/s, estimated 1e-4): now
+    // judged against the full model's modes (24 % off at 12 rad/s), it must say so too. `modes = "auto"`, which chooses for the flapwise loads (10 + 12), is
     // judged for accuracy.
-    if scene == SceneKind::SoftTorsion && model == Model::FixedFixed && !rec.messages.iter().any(|m| m.contains("keep more modes")) {
+    if scene == SceneKind::SoftTorsion && matches!(model, Model::FixedFixed | Model::FixedFree) && !rec.messages.iter().any(|m| m.contains("keep more modes")) {
         fails.push(format!("no warning that its modes miss the soft-torsion blade's flap modes (messages: {:?})", rec.messages));
     }
     if scene == SceneKind::SoftTorsion && matches!(model, Model::FixedFixed | Model::FixedFree) {

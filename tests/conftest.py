@@ -19,6 +19,32 @@ from flexblade_fmi import logger_callbacks, set_values  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU = pathlib.Path(os.environ.get("FLEXBLADE_FMU", ROOT / "target" / "fmu" / "flexblade.fmu"))
 
+# fmpy's native logger proxy (fmpy/logging, `addLoggerProxy`) keeps the Python logger it wraps in one
+# process-wide variable, `s_logger`, which every instance's callbacks then call through, fmpy's default
+# callbacks too. `simulate_fmu(..., logger=f)` points it at f's ctypes thunk and drops the thunk when it
+# returns, so the next message of an instance run without `logger=` calls freed memory: the suite
+# segfaulted (exit 139) in `test_reduced_models_have_the_papers_33_dof` once the fixed-free model logged
+# a warning there, after tests that had passed loggers. After every test the variable is pointed back
+# at a thunk of fmpy's own printLogMessage that lives as long as the process (docs/fmu.md).
+from ctypes import byref  # noqa: E402
+
+from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage  # noqa: E402
+
+_PRINT_THUNK = fmi2CallbackLoggerTYPE(printLogMessage)
+_PROXY_CALLBACKS = fmi2CallbackFunctions()
+
+
+@pytest.fixture(autouse=True)
+def _fmpy_logger_proxy_kept_alive():
+    yield
+    from fmpy.logging import addLoggerProxy
+
+    # addLoggerProxy replaces the struct's logger with the proxy and takes the previous one only if
+    # it is not the proxy already: set it back each time.
+    _PROXY_CALLBACKS.logger = _PRINT_THUNK
+    addLoggerProxy(byref(_PROXY_CALLBACKS))
+
+
 # fmpy raises this on any status worse than Warning.
 try:
     from fmpy.fmi1 import FMICallException

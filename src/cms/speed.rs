@@ -59,11 +59,16 @@ impl SpeedCheck {
     /// bodies carry their bases; None when no substructure is reduced. With `exact` (a fixed-free
     /// substructure), the error is the full FE model's modal analysis against the reduced one's.
     pub fn new(fe: &[Substructure], model: &Model, modes: usize, exact: bool) -> Option<SpeedCheck> {
+        if !model.bodies.iter().any(|b| b.basis.is_some()) {
+            return None;
+        }
         let nb = model.bodies.len();
+        // Judged exactly, the interior residual's matrices are not needed.
         let bodies: Vec<Body> = model
             .bodies
             .iter()
             .enumerate()
+            .filter(|_| !exact)
             .filter_map(|(k, b)| {
                 let basis = b.basis.as_ref()?;
                 let nodes = fe[k].n / 6;
@@ -79,7 +84,7 @@ impl SpeedCheck {
             })
             .collect();
         let full = exact.then(|| Model::new(fe.to_vec(), model.rows.clone()));
-        (!bodies.is_empty()).then_some(SpeedCheck { bodies, modes, full })
+        Some(SpeedCheck { bodies, modes, full })
     }
 
     /// Whether the error is computed against the full FE model rather than estimated.

@@ -50,8 +50,9 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// Whether messages of category `c` are passed to the importer.
-    pub fn is_enabled(&self, c: Category) -> bool {
+    /// Whether category `c` is switched on (`set_debug_logging`), whether or not there is a callback
+    /// to pass its messages to (that is `enabled`).
+    pub fn switched_on(&self, c: Category) -> bool {
         self.enabled[c.index()]
     }
 
@@ -76,6 +77,7 @@ impl Logger {
         [logging_on, logging_on, true, true]
     }
 
+    /// Whether messages of category `cat` are passed to the importer: switched on, and a callback.
     pub fn enabled(&self, cat: Category) -> bool {
         self.callback.is_some() && self.enabled[cat.index()]
     }

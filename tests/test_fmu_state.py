@@ -39,6 +39,30 @@ def test_save_step_restore_step_is_bit_identical(instance):
     inst.fmu.freeFMUState(state)
 
 
+def test_state_set_after_reset_and_a_new_scene_continues_identically(instance):
+    """fmi2GetFMUstate keeps a snapshot of what the scene changes as it runs, not the model: set into
+    an instance whose scene has since been rebuilt (fmi2Reset, other parameters), the scene is
+    rebuilt from the state's own parameters first, and the continuation is the same bit for bit."""
+    inst = instance()
+    co_simulate(inst, uniform_steps(H, 1.0), {"P1": 1.2e5, "alpha": 0.05})
+    here = inst.get_reals(COMPARED)
+    state = inst.fmu.getFMUState()
+    _, first = step_and_record(inst, 1.0, 10)
+    inst.fmu.reset()
+    co_simulate(inst, uniform_steps(H, 0.5), {"P1": 3e4, "alpha": 0.2, "reduction": 0})
+    assert inst.get("n_dof") == 132
+    inst.fmu.setFMUState(state)
+    assert inst.get("alpha") == 0.05 and inst.get("reduction") == 1 and inst.get("n_dof") == 33
+    assert inst.get_reals(COMPARED) == here
+    _, second = step_and_record(inst, 1.0, 10)
+    assert np.array_equal(first, second)
+    # and back into the rebuilt scene as a rollback
+    inst.fmu.setFMUState(state)
+    _, third = step_and_record(inst, 1.0, 10)
+    assert np.array_equal(first, third)
+    inst.fmu.freeFMUState(state)
+
+
 def test_serialized_state_continues_identically_in_a_fresh_instance(fmu_path, instance):
     """fmpy's `fmu_state=`: a fresh instance, DeSerializeFMUstate + SetFMUstate, no initialization."""
     params = {"P1": 1.2e5, "alpha": 0.05}

@@ -10,7 +10,7 @@ use std::ptr;
 
 use super::instance::{Instance, check_instantiate};
 use super::logging::{Category, Logger};
-use super::state::{Core, MachineState, mask};
+use super::state::{MachineState, Saved, mask};
 use super::types::*;
 
 /// fmi2OK and fmi2Error as the C functions return them.
@@ -20,7 +20,7 @@ pub const ERROR: StatusCode = Status::Error as StatusCode;
 /// What an fmi2FMUstate points to.
 struct SavedState {
     magic: u64,
-    core: Core,
+    saved: Saved,
 }
 
 const STATE_MAGIC: u64 = 0x666c_7862_7374_6174; // "flxbstat"
@@ -281,9 +281,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
     guard(c, "fmi2GetFMUstate", mask::ANY, |inst| {
         let slot = unsafe { state.as_mut() }.ok_or("FMUstate pointer is NULL")?;
         if slot.is_null() {
-            *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, core: inst.core.clone() })) as FmuState;
+            *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, saved: Saved::of(&inst.core) })) as FmuState;
         } else {
-            unsafe { saved(*slot) }?.core = inst.core.clone();
+            unsafe { saved(*slot) }?.saved = Saved::of(&inst.core);
         }
         Ok(())
     })
@@ -295,8 +295,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> StatusCode {
     guard(c, "fmi2SetFMUstate", mask::ANY, |inst| {
         let s = unsafe { saved(state) }?;
-        inst.set_state(&s.core);
-        Ok(())
+        inst.set_state(&s.saved)
     })
 }
 
@@ -323,7 +322,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Component, state: FmuStat
     guard(c, "fmi2SerializedFMUstateSize", mask::ANY, |inst| {
         let s = unsafe { saved(state) }?;
         let out = unsafe { size.as_mut() }.ok_or("size is NULL")?;
-        *out = inst.serialize(&s.core).len();
+        *out = inst.serialize(&s.saved).len();
         Ok(())
     })
 }
@@ -334,7 +333,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Component, state: FmuStat
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Component, state: FmuState, buffer: *mut Byte, size: usize) -> StatusCode {
     guard(c, "fmi2SerializeFMUstate", mask::ANY, |inst| {
         let s = unsafe { saved(state) }?;
-        let bytes = inst.serialize(&s.core);
+        let bytes = inst.serialize(&s.saved);
         if size < bytes.len() {
             return Err(format!("buffer of {size} bytes, the state needs {} (fmi2SerializedFMUstateSize)", bytes.len()));
         }
@@ -353,9 +352,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Component, buffer: *const By
         let slot = unsafe { state.as_mut() }.ok_or("FMUstate pointer is NULL")?;
         let core = inst.deserialize(bytes).map_err(|e| format!("serialized state rejected: {e}"))?;
         if slot.is_null() {
-            *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, core })) as FmuState;
+            *slot = Box::into_raw(Box::new(SavedState { magic: STATE_MAGIC, saved: Saved::whole(core) })) as FmuState;
         } else {
-            unsafe { saved(*slot) }?.core = core;
+            unsafe { saved(*slot) }?.saved = Saved::whole(core);
         }
         Ok(())
     })

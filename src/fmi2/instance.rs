@@ -8,7 +8,7 @@ use crate::scene::Scene;
 
 use super::logging::Logger;
 use super::resources::{resource_dir, scene_config};
-use super::state::{self, Core, MachineState};
+use super::state::{self, Core, MachineState, Saved};
 use super::types::{FMI2_CO_SIMULATION, FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED};
 use super::variables::{Binding, Causality, VarType, Variable, by_vr, guid};
 
@@ -389,13 +389,39 @@ impl Instance {
 
     // ---- FMU state ----
 
-    pub fn set_state(&mut self, saved: &Core) {
-        self.core = saved.clone();
+    /// fmi2SetFMUstate. A snapshot goes back into the instance's own scene when it was taken of it
+    /// (the usual rollback); otherwise (after fmi2Reset, or a state of a scene since rebuilt) the
+    /// scene is rebuilt from the state's parameters first. On error the instance is unchanged.
+    pub fn set_state(&mut self, saved: &Saved) -> Result<(), String> {
+        let scene = match &saved.snapshot {
+            None => saved.core.scene.clone(),
+            Some(snap) => match self.core.scene.take() {
+                Some(mut scene) if scene.holds(snap) => {
+                    let restored = scene.restore(snap).map_err(|e| e.to_string());
+                    if let Err(e) = restored {
+                        self.core.scene = Some(scene);
+                        return Err(e);
+                    }
+                    Some(scene)
+                }
+                own => {
+                    self.core.scene = own;
+                    let cfg = scene_config(&saved.core.params, self.resources.as_deref()).map_err(|e| e.to_string())?;
+                    let mut scene = Scene::new(&cfg).map_err(|e| e.to_string())?;
+                    scene.restore(snap).map_err(|e| e.to_string())?;
+                    self.log_messages(&mut scene);
+                    Some(scene)
+                }
+            },
+        };
+        self.core = saved.core.without_scene();
+        self.core.scene = scene;
         self.strings.clear();
+        Ok(())
     }
 
-    pub fn serialize(&self, core: &Core) -> Vec<u8> {
-        state::serialize(core, &self.guid)
+    pub fn serialize(&self, saved: &Saved) -> Vec<u8> {
+        state::serialize(saved, &self.guid)
     }
 
     /// Rebuilds a state: the scene from the stored parameters, then its state vector.

@@ -1,6 +1,6 @@
 //! The FMI state machine and the FMU state: what an instance holds, and its serialized form.
 
-use crate::scene::{Diagnostics, Inputs, Outputs, Scene};
+use crate::scene::{Diagnostics, Inputs, Outputs, Scene, Snapshot};
 
 use super::variables::{Binding, Params, VARIABLES, Value};
 
@@ -96,6 +96,49 @@ impl Core {
     pub fn time(&self) -> f64 {
         self.start_time + self.scene.as_ref().map_or(0.0, |s| s.time())
     }
+    /// A copy of everything but the scene.
+    pub fn without_scene(&self) -> Core {
+        Core {
+            state: self.state,
+            params: self.params.clone(),
+            inputs: self.inputs,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            scene: None,
+            outputs: self.outputs.clone(),
+            diagnostics: self.diagnostics.clone(),
+        }
+    }
+}
+
+/// An FMU state (what an fmi2FMUstate holds): the core, with its scene as the scene's `Snapshot`
+/// (fmi2GetFMUstate: restored into the instance's own scene, which it was taken of), or whole (a
+/// deserialized state, whose scene was rebuilt from its parameters).
+#[derive(Debug, Clone)]
+pub struct Saved {
+    pub core: Core,
+    pub snapshot: Option<Snapshot>,
+}
+
+impl Saved {
+    /// fmi2GetFMUstate: the core and a snapshot of its scene.
+    pub fn of(core: &Core) -> Saved {
+        Saved { core: core.without_scene(), snapshot: core.scene.as_ref().map(Scene::snapshot) }
+    }
+
+    /// A whole core (a deserialized state).
+    pub fn whole(core: Core) -> Saved {
+        Saved { core, snapshot: None }
+    }
+
+    /// The scene's state vector, if the state holds a scene.
+    fn scene_state(&self) -> Option<Vec<f64>> {
+        match (&self.snapshot, &self.core.scene) {
+            (Some(s), _) => Some(s.state_vector()),
+            (None, Some(scene)) => Some(scene.state_vector()),
+            (None, None) => None,
+        }
+    }
 }
 
 impl Default for Core {
@@ -119,7 +162,8 @@ pub fn fnv1a_64(bytes: &[u8]) -> u64 {
 
 /// The serialized form: magic, version, GUID, machine state, times, the inputs and every parameter (in table
 /// order, each with its value reference and type), the scene's state vector, and an FNV-1a checksum.
-pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
+pub fn serialize(saved: &Saved, guid: &str) -> Vec<u8> {
+    let core = &saved.core;
     let mut w = Writer(Vec::with_capacity(1024));
     w.0.extend_from_slice(MAGIC);
     w.u32(VERSION);
@@ -156,10 +200,9 @@ pub fn serialize(core: &Core, guid: &str) -> Vec<u8> {
             }
         }
     }
-    match (&core.scene, core.state.has_scene()) {
-        (Some(scene), true) => {
+    match (saved.scene_state(), core.state.has_scene()) {
+        (Some(v), true) => {
             w.u8(1);
-            let v = scene.state_vector();
             w.u64(v.len() as u64);
             for x in v {
                 w.f64(x);

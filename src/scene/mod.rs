@@ -20,9 +20,36 @@ use nalgebra::Vector3;
 /// Retries of a failed substep, each halving it.
 const MAX_HALVINGS: u32 = 4;
 
-/// A simulation scene. Cloning it is a complete FMU state.
+/// Scenes built so far in this process (`Scene::build`).
+static BUILDS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// What of a scene changes as it runs: its state, what its speed watch has learnt of the accurate
+/// range and whether the step-turn warning was logged. With the scene it was taken of (or a copy),
+/// it is a complete FMU state: the model, its matrices and bases do not change once built, and the
+/// caches (C and K, K̂'s factorization) are keyed by the state they belong to (`State::k_source`).
+/// A master that rolls its FMUs back every step (a hub iteration) copies this instead of the whole
+/// scene: 0.5 ms a copy for the NREL 5-MW blade with 19 stations.
+#[derive(Debug, Clone)]
+pub struct Snapshot {
+    build: u64,
+    state: State,
+    speed: Option<speed_range::Learnt>,
+    turn_warned: bool,
+}
+
+impl Snapshot {
+    /// The dynamic state as numbers (`Scene::state_vector` of the scene it was taken of).
+    pub fn state_vector(&self) -> Vec<f64> {
+        self.state.to_vec()
+    }
+}
+
+/// A simulation scene. Cloning it is a complete FMU state; so is a `Snapshot` together with the
+/// scene it was taken of.
 #[derive(Debug, Clone)]
 pub struct Scene {
+    /// Which construction this scene (or the scene it is a copy of) came from (`Snapshot`).
+    build: u64,
     cfg: SceneConfig,
     sys: System,
     state: State,
@@ -291,7 +318,8 @@ impl Scene {
         for (k, note) in table.notes.iter().enumerate() {
             messages.insert(1 + k, format!("blade: {note}"));
         }
-        let mut scene = Scene { cfg: cfg.clone(), sys, state, table, messages, speed: None, turn_warned: false, ends: Default::default() };
+        let build = BUILDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        let mut scene = Scene { build, cfg: cfg.clone(), sys, state, table, messages, speed: None, turn_warned: false, ends: Default::default() };
         if let Some(mut w) = speed {
             if let Some(m) = w.at_own_speed(&scene) {
                 scene.messages.push(m);
@@ -770,6 +798,39 @@ impl Scene {
             return Err(SolverError::State(format!("the state holds a pseudo-acceleration of length {}, this scene's integrator needs {want}", state.acc.len())));
         }
         self.state = state;
+        Ok(())
+    }
+
+    /// What of the scene changes as it runs (`Snapshot`).
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot { build: self.build, state: self.state.clone(), speed: self.speed.as_ref().map(|w| w.learnt()), turn_warned: self.turn_warned }
+    }
+
+    /// Whether `s` was taken of this scene or of a copy of it, so that `restore` puts it back
+    /// exactly; a snapshot of another scene needs one built with the same configuration.
+    pub fn holds(&self, s: &Snapshot) -> bool {
+        s.build == self.build
+    }
+
+    /// Puts the scene back where `snapshot` was taken, in this scene or in one built with the same
+    /// configuration; a snapshot whose shape does not fit is refused and the scene left as it is.
+    pub fn restore(&mut self, s: &Snapshot) -> Result<(), SolverError> {
+        let m = &self.sys.model;
+        let (n, nc, here) = (m.n_dof(), m.n_constraints(), &self.state);
+        let fits = s.state.frames.len() == here.frames.len()
+            && [&s.state.z, &s.state.zd, &s.state.zdd].iter().all(|v| v.len() == n)
+            && s.state.lam.len() == nc
+            && s.state.acc.len() == here.acc.len()
+            && s.state.station_loads.len() == here.station_loads.len()
+            && s.speed.is_some() == self.speed.is_some();
+        if !fits {
+            return Err(SolverError::State("the snapshot is of a scene of another configuration".into()));
+        }
+        self.state = s.state.clone();
+        if let (Some(w), Some(l)) = (self.speed.as_mut(), s.speed) {
+            w.set_learnt(l);
+        }
+        self.turn_warned = s.turn_warned;
         Ok(())
     }
 

@@ -40,7 +40,23 @@ pub struct SpeedWatch {
     pub estimates: std::cell::Cell<usize>,
 }
 
+/// What a watch has learnt of its range as the scene ran (part of `Snapshot`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Learnt {
+    good: (f64, f64),
+    bad: (Option<f64>, Option<f64>),
+    warned: bool,
+}
+
 impl SpeedWatch {
+    pub fn learnt(&self) -> Learnt {
+        Learnt { good: self.good, bad: self.bad, warned: self.warned }
+    }
+
+    pub fn set_learnt(&mut self, l: Learnt) {
+        (self.good, self.bad, self.warned) = (l.good, l.bad, l.warned);
+    }
+
     pub fn new(check: SpeedCheck, frames: Vec<Frame>, hub: HubPose, modes_omega: f64, auto: bool) -> Self {
         SpeedWatch { check, frames, hub, modes_omega, good: (modes_omega, modes_omega), bad: (None, None), tolerance: TOLERANCE, auto, warned: false, estimates: std::cell::Cell::new(0) }
     }

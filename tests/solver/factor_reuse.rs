@@ -73,3 +73,38 @@ fn a_rolled_back_state_continues_bit_for_bit() {
         assert!(first == again, "the rolled-back run differs");
     }
 }
+
+/// The snapshot an FMU state keeps (`Scene::snapshot`, what the scene changes as it runs) rolls a
+/// scene back bit for bit, as the state vector does, after the instance has stepped on at another
+/// step length; it goes into a scene built anew with the same configuration as well (what
+/// fmi2SetFMUstate does after fmi2Reset), and a scene of another shape refuses it, unchanged.
+#[test]
+fn a_snapshot_rolls_a_scene_back_bit_for_bit() {
+    let cfg = SceneConfig::default();
+    let mut s = Scene::new(&cfg).unwrap();
+    for _ in 0..50 {
+        s.advance(cfg.dt, &Inputs::default()).unwrap();
+    }
+    let snap = s.snapshot();
+    let continue_run = |s: &mut Scene| -> Vec<Outputs> {
+        (0..100)
+            .map(|_| {
+                s.advance(cfg.dt, &Inputs::default()).unwrap();
+                s.outputs()
+            })
+            .collect()
+    };
+    let first = continue_run(&mut s);
+    s.advance(0.5 * cfg.dt, &Inputs::default()).unwrap();
+    assert!(s.holds(&snap));
+    s.restore(&snap).unwrap();
+    assert!(continue_run(&mut s) == first, "the scene rolled back by its snapshot differs");
+    let mut fresh = Scene::new(&cfg).unwrap();
+    assert!(!fresh.holds(&snap), "a scene built anew is another build");
+    fresh.restore(&snap).unwrap();
+    assert!(continue_run(&mut fresh) == first, "a scene built anew and given the snapshot differs");
+    let mut other = Scene::new(&SceneConfig::full_fe()).unwrap();
+    let before = other.state_vector();
+    assert!(other.restore(&snap).is_err(), "the full FE scene took the reduced scene's snapshot");
+    assert!(other.state_vector() == before, "a refused snapshot changed the scene");
+}

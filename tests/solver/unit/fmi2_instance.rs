@@ -131,7 +131,7 @@ fn diagnostics_are_computed_when_read_and_forgotten_at_each_step() {
 fn serialize_round_trip_without_scene() {
     let mut i = instance();
     i.set_real(&[vr("P1")], &[1.0e5]).unwrap();
-    let b = i.serialize(&i.core);
+    let b = i.serialize(&flexblade::fmi2::state::Saved::of(&i.core));
     let j = instance();
     let c = j.deserialize(&b).unwrap();
     assert_eq!(c.params.cfg.load.p1, 1.0e5);

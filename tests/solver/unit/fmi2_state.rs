@@ -20,7 +20,7 @@ fn sample() -> Core {
 #[test]
 fn round_trip_without_scene() {
     let c = sample();
-    let b = serialize(&c, "{g}");
+    let b = serialize(&Saved::of(&c), "{g}");
     let d = deserialize(&b, "{g}").unwrap();
     assert!(d.scene_state.is_none());
     assert_eq!(d.core.params, c.params);
@@ -30,7 +30,7 @@ fn round_trip_without_scene() {
 
 #[test]
 fn malformed_states_are_rejected() {
-    let b = serialize(&sample(), "{g}");
+    let b = serialize(&Saved::of(&sample()), "{g}");
     assert!(deserialize(&b, "{other}").unwrap_err().contains("GUID"));
     assert!(deserialize(&b[..b.len() - 1], "{g}").is_err());
     assert!(deserialize(&[], "{g}").is_err());
@@ -50,7 +50,7 @@ fn malformed_states_are_rejected() {
 fn out_of_range_parameter_in_a_valid_blob_is_rejected() {
     let mut c = sample();
     c.params.cfg.alpha = 0.9; // not reachable through Set*, but a blob could say so
-    let b = serialize(&c, "{g}");
+    let b = serialize(&Saved::of(&c), "{g}");
     let e = deserialize(&b, "{g}").unwrap_err();
     assert!(e.contains("'alpha'"), "{e}");
     assert!(by_name("alpha").is_some());
@@ -60,6 +60,6 @@ fn out_of_range_parameter_in_a_valid_blob_is_rejected() {
 fn a_stepping_state_without_scene_is_rejected() {
     let mut c = sample();
     c.state = MachineState::StepComplete; // but no scene
-    let b = serialize(&c, "{g}");
+    let b = serialize(&Saved::of(&c), "{g}");
     assert!(deserialize(&b, "{g}").unwrap_err().contains("needs a scene"));
 }

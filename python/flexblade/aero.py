@@ -173,7 +173,11 @@ class Rotor:
         unique = {id(p): p for p in self.polars}
         grid = np.arange(-math.pi, math.pi + TABLE_STEP / 2, TABLE_STEP)
         tables = {k: np.stack(p.evaluate(grid)) for k, p in unique.items()}
-        self._table = np.stack([tables[id(p)] for p in self.polars], axis=1)  # (3, n, grid)
+        table = np.stack([tables[id(p)] for p in self.polars], axis=1)  # (3, n, grid)
+        # Row g of station i at i·grid + g, its (cl, cd, cm) contiguous: one gather a lookup.
+        self._grid_len = table.shape[-1]
+        self._rows = np.ascontiguousarray(table.transpose(1, 2, 0)).reshape(-1, 3)
+        self._row0 = np.arange(len(self.r)) * self._grid_len
         self._grid0 = grid[0]
 
     @classmethod
@@ -200,12 +204,13 @@ class Rotor:
         splines, `tests/test_aero.py`)."""
         alpha = (np.asarray(alpha, dtype=float) + math.pi) % (2 * math.pi) - math.pi
         u = (alpha - self._grid0) / TABLE_STEP
-        k = np.clip(np.floor(u).astype(np.intp), 0, self._table.shape[-1] - 2)
-        f = u - k
-        station = np.broadcast_to(np.arange(alpha.shape[-1]), alpha.shape)
-        lo, hi = self._table[:, station, k], self._table[:, station, k + 1]
-        cl, cd, cm = lo + f * (hi - lo)
-        return cl, cd, cm
+        # u ≥ 0 but for round-off, so truncation is the floor; the bounds catch the round-off.
+        k = np.minimum(np.maximum(u.astype(np.intp), 0), self._grid_len - 2)
+        f = (u - k)[..., None]
+        at = k + self._row0
+        lo = self._rows[at]
+        v = lo + f * (self._rows[at + 1] - lo)
+        return v[..., 0], v[..., 1], v[..., 2]
 
     def residual(self, phi, Vx, Vy, theta):
         """CCBlade's inductionFactors (all options on) at inflow angle φ: (fzero, a, ap, cl, cd, cm)."""
@@ -217,7 +222,7 @@ class Rotor:
         components: Vx normal to the rotor plane, Vy in it, against the rotation; shape (..., n)) and
         blade pitch (rad, towards feather; scalar or broadcastable). `twist` replaces the stations'
         twist (the elastic twist added, say). `phi0`, inflow angles of a nearby solution (the last
-        step's), narrows the bracket to ±0.02 rad around them where the residual changes sign there
+        step's), narrows the bracket to ±2e-3 or ±0.02 rad around them where the residual changes sign there
         (the same root, found in fewer iterations). Returns a dict of arrays: Np, Tp (N/m, normal to
         and in the plane, CCBlade's), Mp (N m/m, the pitching moment ½ ρ W² c² cm, positive nose up),
         phi, alpha, a, ap, W, cl, cd, cm."""
@@ -242,23 +247,40 @@ class Rotor:
         has one sign there, (−π/4, −ε) if it changes sign there, else (π/2, π − ε)."""
         eps = 1e-6
         f = lambda p: self.residual(p, Vx, Vy, theta)[0]  # noqa: E731
+
+        def at(*points):
+            """The residual at several angles of every station, in one evaluation (a residual on 57
+            stations costs its numpy calls, not its arithmetic: four angles cost 1.3 times one)."""
+            return f(np.stack(np.broadcast_arrays(*points, Vx)[:-1]))
+
         lo, hi = np.full(Vx.shape, eps), np.full(Vx.shape, math.pi / 2)
-        flo, fhi = f(lo), f(hi)
-        if phi0 is not None:
-            # Inside CCBlade's first bracket only, so that the root is the one it would find.
-            near_lo = np.clip(np.broadcast_to(phi0, Vx.shape) - 0.02, eps, math.pi / 2)
-            near_hi = np.clip(np.broadcast_to(phi0, Vx.shape) + 0.02, eps, math.pi / 2)
-            fl, fh = f(near_lo), f(near_hi)
-            tight = (flo * fhi <= 0) & (fl * fh <= 0) & (near_lo < near_hi)
-            lo, hi = np.where(tight, near_lo, lo), np.where(tight, near_hi, hi)
-            flo, fhi = np.where(tight, fl, flo), np.where(tight, fh, fhi)
+        if phi0 is None:
+            flo, fhi = at(lo, hi)
+        else:
+            # Inside CCBlade's first bracket only, so that the root is the one it would find: ±2e-3 rad
+            # around the last root, then ±0.02 rad where that holds no sign change. (With ±0.02 alone the
+            # tip station, whose root lies near 0.01 rad and whose tip loss makes the residual steep
+            # towards φ = 0, took 20 regula-falsi steps where the others took 6.)
+            p0 = np.broadcast_to(phi0, Vx.shape)
+            near = [(np.clip(p0 - w, eps, math.pi / 2), np.clip(p0 + w, eps, math.pi / 2)) for w in (2e-3, 0.02)]
+            flo, fhi, fl, fh = at(lo, hi, *near[0])
+            todo = flo * fhi <= 0
+            for k, (near_lo, near_hi) in enumerate(near):
+                if k > 0:
+                    if not np.any(todo):
+                        break
+                    fl, fh = at(near_lo, near_hi)
+                tight = todo & (fl * fh <= 0) & (near_lo < near_hi)
+                lo, hi = np.where(tight, near_lo, lo), np.where(tight, near_hi, hi)
+                flo, fhi = np.where(tight, fl, flo), np.where(tight, fh, fhi)
+                todo &= ~tight
         same = flo * fhi > 0
         if np.any(same):
-            fm, fe = f(np.full(Vx.shape, -math.pi / 4)), f(np.full(Vx.shape, -eps))
+            fm, fe = at(-math.pi / 4, -eps)
             brake = same & (fm < 0) & (fe > 0)
             lo = np.where(brake, -math.pi / 4, np.where(same, math.pi / 2, lo))
             hi = np.where(brake, -eps, np.where(same, math.pi - eps, hi))
-            flo, fhi = f(lo), f(hi)
+            flo, fhi = at(lo, hi)
         # Illinois regula falsi, bisecting where it leaves the bracket; the bracket always holds the root.
         # A station is done when its bracket or step is below 1e-13 rad, its residual is zero, or the
         # secant lands on an end of the bracket (no progress left at double precision).
@@ -266,11 +288,14 @@ class Rotor:
         x = 0.5 * (lo + hi)
         prev = np.full(Vx.shape, np.inf)
         done = np.zeros(Vx.shape, dtype=bool)
+        # Every bracket has lo < hi, and x stays within it.
         for _ in range(200):
-            sec = np.where(fhi != flo, hi - fhi * (hi - lo) / (fhi - flo), 0.5 * (lo + hi))
+            mid = 0.5 * (lo + hi)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                sec = np.where(fhi != flo, hi - fhi * (hi - lo) / (fhi - flo), mid)
             stuck = (sec == lo) | (sec == hi)
-            out = (sec < np.minimum(lo, hi)) | (sec > np.maximum(lo, hi)) | ~np.isfinite(sec)
-            x = np.where(done, x, np.where(out, 0.5 * (lo + hi), sec))
+            out = ~((sec >= lo) & (sec <= hi))  # outside, infinite or NaN
+            x = np.where(done, x, np.where(out, mid, sec))
             done |= stuck & ~out
             fx = f(x)
             left = (np.sign(fx) == np.sign(flo)) & ~done
@@ -320,14 +345,26 @@ def induction(phi, r, chord, Rhub, Rtip, cl, cd, B, Vx, Vy):
         F = Ftip * Fhub
         k = sigma_p * cn / 4.0 / F / sphi / sphi
         kp = sigma_p * ct / 4.0 / F / sphi / cphi
-        g1 = 2.0 * F * k - (10.0 / 9 - F)
-        g2 = 2.0 * F * k - (4.0 / 3 - F) * F
-        g3 = 2.0 * F * k - (25.0 / 9 - 2 * F)
-        buhl = np.where(np.abs(g3) < 1e-6, 1.0 - 1.0 / 2.0 / np.sqrt(g2), (g1 - np.sqrt(g2)) / g3)
-        a = np.where(phi > 0, np.where(k <= 2.0 / 3.0, k / (1 + k), buhl), np.where(k > 1, k / (k - 1), 0.0))
+        # Momentum region first; Buhl's correction (k > 2/3) and the propeller brake region (φ ≤ 0) only
+        # where some station needs them (each a few percent of the turbine's stations and steps).
+        a = k / (1 + k)
+        positive = phi > 0
+        high = positive & (k > 2.0 / 3.0)
+        if high.any():
+            g1 = 2.0 * F * k - (10.0 / 9 - F)
+            g2 = 2.0 * F * k - (4.0 / 3 - F) * F
+            g3 = 2.0 * F * k - (25.0 / 9 - 2 * F)
+            buhl = np.where(np.abs(g3) < 1e-6, 1.0 - 1.0 / 2.0 / np.sqrt(g2), (g1 - np.sqrt(g2)) / g3)
+            a = np.where(high, buhl, a)
+        brake = not positive.all()
+        if brake:
+            a = np.where(positive, a, np.where(k > 1, k / (k - 1), 0.0))
         ap = kp / (1 - kp)
         lambda_r = Vy / Vx
-        fzero = np.where(phi > 0, sphi / (1 - a) - cphi / lambda_r * (1 - kp), sphi * (1 - k) - cphi / lambda_r * (1 - kp))
+        swirl = cphi / lambda_r * (1 - kp)
+        fzero = sphi / (1 - a) - swirl
+        if brake:
+            fzero = np.where(positive, fzero, sphi * (1 - k) - swirl)
     return fzero, a, ap
 
 

@@ -43,3 +43,28 @@ def logger_callbacks(logger):
     addLoggerProxy(ctypes.byref(callbacks))
     _REGISTERED.append(callbacks)
     return callbacks
+
+
+class RealAccess:
+    """fmi2GetReal and fmi2SetReal of one fixed list of value references, through the FMU's own
+    function (fmpy's `fmi2GetReal`, which checks the status and raises FMICallException past a
+    warning) with the arrays allocated once. fmpy's `getReal` and `setReal` build both ctypes arrays
+    from Python objects on every call: 177 µs to read the turbine blade's 356 outputs, 10 µs this way."""
+
+    def __init__(self, fmu, vrs):
+        import numpy as np
+        from fmpy.fmi2 import fmi2Real, fmi2ValueReference
+        self.fmu, self.n = fmu, len(vrs)
+        self.vr = (fmi2ValueReference * self.n)(*vrs)
+        self.buf = (fmi2Real * self.n)()
+        self.view = np.frombuffer(self.buf, dtype=np.float64)
+
+    def get(self):
+        """The values now, a new numpy array."""
+        self.fmu.fmi2GetReal(self.fmu.component, self.vr, self.n, self.buf)
+        return self.view.copy()
+
+    def set(self, values):
+        """Sets the values (a sequence of n numbers)."""
+        self.view[:] = values
+        self.fmu.fmi2SetReal(self.fmu.component, self.vr, self.n, self.buf)

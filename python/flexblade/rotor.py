@@ -21,7 +21,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from .fmi import set_values
+from .fmi import RealAccess, set_values
 
 READ = ["root.F1", "root.F2", "root.F3", "root.M1", "root.M2", "root.M3", "root.M_flap", "root.M_edge",
         "rotor.speed", "rotor.azimuth", "rotor.angular_momentum", "blade.inertia_x1"]
@@ -41,12 +41,13 @@ class Blade:
         self.fmu.exitInitializationMode()
         self.reads = list(reads)
         self.vr = [self.vars[n].valueReference for n in self.reads]
+        self.reader = RealAccess(self.fmu, self.vr)
 
     def set(self, values):
         set_values(self.fmu, self.vars, values)
 
     def read(self):
-        return dict(zip(self.reads, self.fmu.getReal(self.vr)))
+        return dict(zip(self.reads, self.reader.get().tolist()))
 
     def free(self):
         self.fmu.terminate()

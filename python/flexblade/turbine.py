@@ -51,6 +51,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 
 from . import aero, control, rotor
+from .fmi import RealAccess
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 J_HUB, J_GEN, GEAR, GEN_EFF = 115926.0, 534.116, 97.0, 0.944
@@ -69,6 +70,14 @@ COLUMNS = ["time", "wind", "rotor_speed", "azimuth", "pitch", "gen_torque", "gen
 
 class TurbineError(RuntimeError):
     """A run that cannot go on: the message names the time and the cause."""
+
+
+def cross(a, b):
+    """a × b over the last axis (length 3), as np.cross gives it; np.cross's axis handling cost 40 µs a
+    call on the stations' arrays, six calls a step."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
 def rot(axis, angle):
@@ -105,13 +114,13 @@ class Blade(rotor.Blade):
         super().__init__(md, unzipdir, name, params,
                          BLADE_READS + [f"station[{i + 1}].{q}" for i in range(n_stations) for q in STATION])
         self.n = n_stations
-        self.load_vr = [self.vars[f"{w}[{i + 1}].x{c}"].valueReference for w in ("F_station", "M_station")
-                        for i in range(n_stations) for c in (1, 2, 3)]
-        self.pitch_vr = [self.vars["pitch"].valueReference]
-        self.speed_vr = [self.vars["rotor_speed_in"].valueReference]
+        self.loads = RealAccess(self.fmu, [self.vars[f"{w}[{i + 1}].x{c}"].valueReference for w in ("F_station", "M_station")
+                                           for i in range(n_stations) for c in (1, 2, 3)])
+        self.pitch_in = RealAccess(self.fmu, [self.vars["pitch"].valueReference])
+        self.speed_in = RealAccess(self.fmu, [self.vars["rotor_speed_in"].valueReference])
 
     def read(self):
-        v = np.array(self.fmu.getReal(self.vr))
+        v = self.reader.get()
         head = dict(zip(BLADE_READS, v[:len(BLADE_READS)]))
         st = v[len(BLADE_READS):].reshape(self.n, len(STATION))
         head["x"], head["v"] = st[:, 0:3], st[:, 3:6]
@@ -120,7 +129,7 @@ class Blade(rotor.Blade):
         return head
 
     def set_loads(self, f_blade, m_blade):
-        self.fmu.setReal(self.load_vr, list(np.concatenate([f_blade.ravel(), m_blade.ravel()])))
+        self.loads.set(np.concatenate([f_blade.ravel(), m_blade.ravel()]))
 
 
 def write_stiff_blade(src_folder, dst_folder, factor=1e4):
@@ -231,12 +240,12 @@ class Turbine:
         R = np.stack([r["R"] for r in self.reads])
         if not self.motion_in_inflow:
             hub = np.array([0.0, 0.0, HUB_HEIGHT])
-            v = np.cross(self.omega * self.axis, x - hub)
+            v = cross(self.omega * self.axis, x - hub)
         a = R[..., :, 2]
         c = R[..., :, 1]
         xb = self.axis - np.sum(self.axis * a, axis=-1, keepdims=True) * a
         xb /= np.linalg.norm(xb, axis=-1, keepdims=True)
-        yb = np.cross(a, xb)
+        yb = cross(a, xb)
         W = -v
         W[..., 0] += self.wind.at(t, x[..., 2])
         Vx, Vy = np.sum(W * xb, axis=-1), np.sum(W * yb, axis=-1)
@@ -249,21 +258,24 @@ class Turbine:
         # about the station on the pitch axis is added: d × F, d the offset in the station's (pitched)
         # frame, BlCrvAC along its x1 (downwind at zero pitch), BlSwpAC along its x2 (against the rotation).
         d = self.rotor.ac_offset[:, :1] * R[..., :, 0] + self.rotor.ac_offset[:, 1:] * R[..., :, 1]
-        M = Mp[..., None] * a + (np.cross(d, F) if self.ac_transfer else 0.0)
+        M = Mp[..., None] * a + (cross(d, F) if self.ac_transfer else 0.0)
         Fb = np.einsum("bsji,bsj->bsi", R, F)
         Mb = np.einsum("bsji,bsj->bsi", R, M)
         self.last_inflow = (Vx, Vy, theta)
         return Fb, Mb, F, M
 
     def hub_torque(self, r):
-        arm = self.hub_r @ rot(0, r["rotor.azimuth"]) @ rot(1, PRECONE) @ np.array([0.0, 0.0, HUB_RADIUS])
-        F = np.array([r["root.F1"], r["root.F2"], r["root.F3"]])
-        M = np.array([r["root.M1"], r["root.M2"], r["root.M3"]])
-        return float(self.axis @ (M + np.cross(arm, F)))
+        """The blade's torque on the hub about the shaft axis a = H ē1 (H = R_x2(tilt)): a·(M + d × F)
+        with the root at d = H R_x1(ψ) R_x2(precone) (0, 0, h), i.e. F·(H (ē1 × R_x1(ψ) (h sin β, 0,
+        h cos β))) = F·H (0, −z cos ψ, −z sin ψ), z = h cos β, in plain floats (called 9 times a step)."""
+        z = HUB_RADIUS * math.cos(PRECONE)
+        p, q = -z * math.cos(r["rotor.azimuth"]), -z * math.sin(r["rotor.azimuth"])
+        ct, st = math.cos(self.tilt), math.sin(self.tilt)
+        return (ct * r["root.M1"] - st * r["root.M3"]) + (st * q * r["root.F1"] + p * r["root.F2"] + ct * q * r["root.F3"])
 
     def _take(self, acc):
         for b in self.blades:
-            b.fmu.setReal(b.speed_vr, [self.omega + self.dt * acc])
+            b.speed_in.set([self.omega + self.dt * acc])
             b.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=self.dt)
         return [b.read() for b in self.blades]
 
@@ -283,7 +295,7 @@ class Turbine:
                                                         self.wind.hub(t), GEN_EFF)
             self.pitch = cmd
         for b in self.blades:
-            b.fmu.setReal(b.pitch_vr, [-self.pitch])
+            b.pitch_in.set([-self.pitch])
         iterations = 1
         if self.fixed_speed is not None:
             acc = 0.0
@@ -307,13 +319,13 @@ class Turbine:
                "gen_power": GEN_EFF * self.gen_torque * GEAR * self.omega,
                "aero_power": float(np.sum(Fn * v) + np.sum(Mn * w)), "thrust": float(np.sum(Fn @ self.axis)),
                # The station forces' moment about the shaft axis (CCBlade's Q; the pitching moments left out).
-               "aero_torque": float(np.sum(np.cross(np.stack([r["x"] for r in self.reads]) - np.array([0.0, 0.0, HUB_HEIGHT]), Fn) @ self.axis)),
+               "aero_torque": float(np.sum(cross(np.stack([r["x"] for r in self.reads]) - np.array([0.0, 0.0, HUB_HEIGHT]), Fn) @ self.axis)),
                "iterations": iterations}
         for k, r in enumerate(self.reads):
             tip = np.array([r["tip.x1"], r["tip.x2"], r["tip.x3"]])
             hub = np.array([0.0, 0.0, HUB_HEIGHT])
             tip0 = hub + self.hub_r @ rot(0, r["rotor.azimuth"]) @ rot(1, PRECONE) @ np.array([0.0, 0.0, HUB_RADIUS + self.length])
-            along = np.cross(self.axis, tip0 - hub)
+            along = cross(self.axis, tip0 - hub)
             row[f"tip_oop_{k + 1}"] = float((tip - tip0) @ self.axis)
             row[f"tip_ip_{k + 1}"] = float((tip - tip0) @ along / np.linalg.norm(along))
             row[f"root_M_flap_{k + 1}"] = r["root.M_flap"]

@@ -144,3 +144,47 @@ def test_gravity_gives_the_1p_torque_of_the_weight(fmu_path):
     print(f"1.6 rad/s: 1P amplitude {fast:.6g} N m ({fast / (G * s1) - 1:+.2%} against g ∫ μ r dr)")
     # Reported, not specified: centrifugal stiffening of the edgewise sag raises it by a few per cent.
     assert 0 < fast / slow - 1 < 0.05
+
+
+class _Held:
+    """An FMU stand-in for `iterate_hub`: its state functions do nothing, and it counts the trials."""
+
+    def getFMUstate(self):
+        return object()
+
+    def setFMUstate(self, state):
+        pass
+
+    def freeFMUstate(self, state):
+        pass
+
+
+def test_hub_iteration_with_the_last_slope_lands_on_a_linear_root_in_two_trials():
+    """`iterate_hub` on an exactly linear hub equation F(acc) = c + f' acc (the blades' response is
+    linear in the hub acceleration up to their Newton tolerance), root acc* = c / (1 − f'): without a
+    slope the second trial is the fixed-point step and the third the secant, which is exact; given the
+    secant slope f' − 1 from an earlier step (`memo`), the second trial is the root itself. Both end
+    within the stated tolerance of acc*, and the memo holds the slope for the next step."""
+    from flexblade import rotor
+    c, fp = 3.0e-3, 0.82
+    root = c / (1 - fp)
+    fmus = [_Held(), _Held(), _Held()]
+    trials = []
+
+    def take(acc):
+        trials.append(acc)
+        return acc
+
+    def fixed_point(reads, acc):
+        return c + fp * reads
+
+    converged = lambda res, a: abs(res) < 1e-8 * abs(a) + 1e-9  # noqa: E731
+    acc, _, k = rotor.iterate_hub(fmus, take, fixed_point, 0.0, converged, 0.0)
+    assert k == 3 and abs(acc - root) <= 1e-9 * root
+    memo = {}
+    trials.clear()
+    acc, _, k = rotor.iterate_hub(fmus, take, fixed_point, 0.0, converged, 0.0, memo=memo)
+    assert k == 3 and abs(memo["slope"] - (fp - 1)) < 1e-9
+    trials.clear()
+    acc, _, k = rotor.iterate_hub(fmus, take, fixed_point, 0.5 * root, converged, 0.0, memo=memo)
+    assert k == 2 and abs(acc - root) <= 1e-9 * root, (k, acc, root, trials)

@@ -91,22 +91,38 @@ def hub_step(insts, t, dt, om, acc_prev, reads, inertia, j_hub, k_gen, h, iterat
                        lambda res, a: abs(res) < tol * (abs(a) + 1e-4), t)
 
 
-def iterate_hub(fmus, take, fixed_point, acc, converged, t):
+def iterate_hub(fmus, take, fixed_point, acc, converged, t, memo=None):
     """The hub iteration with rollback: the FMUs' states are saved, `take(acc)` steps them with a trial
     hub acceleration and returns their reads, `fixed_point(reads, acc)` is the update F(acc), the FMUs
     are rolled back, and the secant method on F(acc) − acc repeats until `converged(residual, acc)`.
-    Returns (acc, reads, iterations); RuntimeError after 30."""
+    Returns (acc, reads, iterations); RuntimeError after 30.
+
+    `memo`, a dict the caller keeps from step to step, carries the last secant slope d(F − acc)/d acc:
+    the second trial then takes the secant step with it instead of the fixed-point step. F − acc is
+    linear in acc up to the blades' Newton tolerance and its slope a property of the blades and the
+    step, so that step lands on the root, and the check at it usually ends the iteration after two
+    blade steps instead of three. (The fixed-point map is not a contraction to lean on: the blades'
+    rigid inertia, its interface Jacobian, overstates their torque's response within one step, and
+    the NREL 5-MW blades' F' is about 0.8.)"""
     states = [f.getFMUstate() for f in fmus]
     try:
         prev = None
+        slope = memo.get("slope") if memo is not None else None
         for k in range(1, 31):
             reads = take(acc)
             res = fixed_point(reads, acc) - acc
+            if prev is not None and res != prev[1] and acc != prev[0] and memo is not None:
+                memo["slope"] = (res - prev[1]) / (acc - prev[0])
             if converged(res, acc):
                 return acc, reads, k
             for f, st in zip(fmus, states):
                 f.setFMUstate(st)
-            nxt = acc + res if prev is None or res == prev[1] else acc - res * (acc - prev[0]) / (res - prev[1])
+            if prev is None:
+                nxt = acc - res / slope if slope is not None and math.isfinite(slope) and slope != 0.0 else acc + res
+            else:
+                nxt = acc if res == prev[1] else acc - res * (acc - prev[0]) / (res - prev[1])
+                if res == prev[1]:
+                    nxt = acc + res
             prev, acc = (acc, res), nxt
         raise RuntimeError(f"the hub equation did not converge in 30 iterations at t = {t:g} s (residual {res:.3e} rad/s²)")
     finally:

@@ -220,6 +220,7 @@ class Turbine:
             self.blades.append(Blade(md, self.unzipdir, f"blade{k + 1}", p, len(radii)))
         self.reads = [b.read() for b in self.blades]
         self.phi = None
+        self.hub_memo = {}
         self.t = 0.0
         self.acc = 0.0
         self.length = 61.5
@@ -304,7 +305,8 @@ class Turbine:
             try:
                 acc, reads, iterations = rotor.iterate_hub([b.fmu for b in self.blades], self._take, self._update,
                                                            self._update(self.reads, self.acc),
-                                                           lambda res, a: abs(res) < HUB_TOL * abs(a) + HUB_TOL_ABS, t + h)
+                                                           lambda res, a: abs(res) < HUB_TOL * abs(a) + HUB_TOL_ABS, t + h,
+                                                           memo=self.hub_memo)
             except RuntimeError as e:
                 raise TurbineError(f"t = {t + h:g} s: {e}") from e
             self.reads = reads

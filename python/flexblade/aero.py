@@ -261,9 +261,11 @@ class Rotor:
             # around the last root, then ±0.02 rad where that holds no sign change. (With ±0.02 alone the
             # tip station, whose root lies near 0.01 rad and whose tip loss makes the residual steep
             # towards φ = 0, took 20 regula-falsi steps where the others took 6.)
-            p0 = np.broadcast_to(phi0, Vx.shape)
+            # The last root itself is evaluated with them: with both ends of a tight bracket it gives
+            # the first iterate by inverse quadratic interpolation (two regula-falsi steps fewer).
+            p0 = np.clip(np.broadcast_to(phi0, Vx.shape), eps, math.pi / 2)
             near = [(np.clip(p0 - w, eps, math.pi / 2), np.clip(p0 + w, eps, math.pi / 2)) for w in (2e-3, 0.02)]
-            flo, fhi, fl, fh = at(lo, hi, *near[0])
+            flo, fhi, fl, fh, f0 = at(lo, hi, *near[0], p0)
             todo = flo * fhi <= 0
             for k, (near_lo, near_hi) in enumerate(near):
                 if k > 0:
@@ -274,6 +276,7 @@ class Rotor:
                 lo, hi = np.where(tight, near_lo, lo), np.where(tight, near_hi, hi)
                 flo, fhi = np.where(tight, fl, flo), np.where(tight, fh, fhi)
                 todo &= ~tight
+
         same = flo * fhi > 0
         if np.any(same):
             fm, fe = at(-math.pi / 4, -eps)
@@ -288,11 +291,23 @@ class Rotor:
         x = 0.5 * (lo + hi)
         prev = np.full(Vx.shape, np.inf)
         done = np.zeros(Vx.shape, dtype=bool)
+        first = None
+        if phi0 is not None:
+            # Inverse quadratic interpolation through the bracket's ends and the last root, where that
+            # lies inside the bracket (all three are the residual's own values).
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                quad = (lo * f0 * fhi / ((flo - f0) * (flo - fhi)) + p0 * flo * fhi / ((f0 - flo) * (f0 - fhi))
+                        + hi * flo * f0 / ((fhi - flo) * (fhi - f0)))
+            first = np.where((lo < p0) & (p0 < hi), quad, np.nan)
         # Every bracket has lo < hi, and x stays within it.
         for _ in range(200):
             mid = 0.5 * (lo + hi)
             with np.errstate(divide="ignore", invalid="ignore"):
                 sec = np.where(fhi != flo, hi - fhi * (hi - lo) / (fhi - flo), mid)
+            if first is not None:
+                # The first iterate from the three points where they give one inside the bracket.
+                sec = np.where((first > lo) & (first < hi), first, sec)
+                first = None
             stuck = (sec == lo) | (sec == hi)
             out = ~((sec >= lo) & (sec <= hi))  # outside, infinite or NaN
             x = np.where(done, x, np.where(out, mid, sec))

@@ -6,8 +6,8 @@ station of every blade, and the readers of the AeroDyn files they take their dat
 What is CCBlade's and what is not:
 - One residual in the inflow angle φ per station (CCBlade's `inductionFactors`): Prandtl tip and hub
   losses, Buhl's high-induction correction, wake rotation, drag in the induction; bracketed as
-  CCBlade brackets it and solved by a safeguarded regula falsi (Illinois) to |Δφ| ≤ 1e-13 instead of
-  Brent's method, the same root.
+  CCBlade brackets it and solved by a safeguarded regula falsi (Illinois) to CCBlade's tolerance,
+  |Δφ| ≤ 2e-12 rad, instead of Brent's method: the same root.
 - The polars as CCBlade smooths them (`CCAirfoil`: a bicubic smoothing spline in α with s = 0.01 for
   cl, 0.001 for cd, 0.0001 for cm, one Reynolds number), built here with the same scipy call.
 - The inflow of CCBlade's `windComponents` (precone, precurve, presweep, tilt, power-law shear) and its
@@ -152,6 +152,8 @@ def read_polar(path):
 
 # The polar table's step, rad (0.01°).
 TABLE_STEP = math.radians(0.01)
+# The inflow angle's tolerance, rad: CCBlade's (scipy's brentq default xtol, 2e-12).
+XTOL = 2e-12
 
 
 class Rotor:
@@ -285,8 +287,9 @@ class Rotor:
             hi = np.where(brake, -eps, np.where(same, math.pi - eps, hi))
             flo, fhi = at(lo, hi)
         # Illinois regula falsi, bisecting where it leaves the bracket; the bracket always holds the root.
-        # A station is done when its bracket or step is below 1e-13 rad, its residual is zero, or the
-        # secant lands on an end of the bracket (no progress left at double precision).
+        # A station is done when its bracket, its step or the secant's estimate of its distance to the
+        # root is below XTOL, its residual is zero, or the secant lands on an end of the bracket (no
+        # progress left at double precision).
         side = np.zeros(Vx.shape)
         x = 0.5 * (lo + hi)
         prev = np.full(Vx.shape, np.inf)
@@ -319,7 +322,11 @@ class Rotor:
             lo, flo, fhi = np.where(left, x, lo), np.where(left, fx, flo), np.where(left & (side == 1), 0.5 * fhi, fhi)
             hi, fhi, flo = np.where(right, x, hi), np.where(right, fx, fhi), np.where(right & (side == -1), 0.5 * flo, flo)
             side = np.where(left, 1, np.where(right, -1, side))
-            done |= (np.abs(hi - lo) <= 1e-13) | (np.abs(x - prev) <= 1e-13) | (fx == 0)
+            # x is now an end of the bracket, with its own residual: the secant through the bracket
+            # estimates its distance to the root (an overestimate where an end's value was halved).
+            with np.errstate(divide="ignore", invalid="ignore"):
+                near_root = np.abs(fx) * (hi - lo) <= XTOL * np.abs(fhi - flo)
+            done |= (np.abs(hi - lo) <= XTOL) | (np.abs(x - prev) <= XTOL) | (fx == 0) | near_root
             if np.all(done):
                 break
             prev = x

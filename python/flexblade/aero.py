@@ -231,8 +231,7 @@ class Rotor:
         Vx, Vy = np.broadcast_arrays(np.asarray(Vx, dtype=float), np.asarray(Vy, dtype=float))
         theta = (self.twist if twist is None else np.asarray(twist, dtype=float)) + pitch
         theta = np.broadcast_to(theta, Vx.shape)
-        phi = self._inflow_angle(Vx, Vy, theta, phi0)
-        _, a, ap, cl, cd, cm = self.residual(phi, Vx, Vy, theta)
+        phi, (_, a, ap, cl, cd, cm) = self._inflow_angle(Vx, Vy, theta, phi0)
         # CCBlade's relativeWind.
         W = np.where(np.abs(a) > 10, Vy * (1 + ap) / np.cos(phi),
                      np.where(np.abs(ap) > 10, Vx * (1 - a) / np.sin(phi), np.hypot(Vx * (1 - a), Vy * (1 + ap))))
@@ -242,11 +241,14 @@ class Rotor:
         live = (Vx != 0) & (Vy != 0)
         out = {"Np": cn * q * self.chord, "Tp": ct * q * self.chord, "Mp": cm * q * self.chord ** 2, "phi": phi,
                "alpha": phi - theta, "a": a, "ap": ap, "W": W, "cl": cl, "cd": cd, "cm": cm}
+        if live.all():
+            return out
         return {k: np.where(live, v, 0.0) for k, v in out.items()}
 
     def _inflow_angle(self, Vx, Vy, theta, phi0=None):
         """The root of the residual in φ, bracketed as CCBlade brackets it: (ε, π/2); when the residual
-        has one sign there, (−π/4, −ε) if it changes sign there, else (π/2, π − ε)."""
+        has one sign there, (−π/4, −ε) if it changes sign there, else (π/2, π − ε). Returns the root
+        and the residual's tuple (`residual`) there, from the iteration's last evaluation."""
         eps = 1e-6
         f = lambda p: self.residual(p, Vx, Vy, theta)[0]  # noqa: E731
 
@@ -315,7 +317,8 @@ class Rotor:
             out = ~((sec >= lo) & (sec <= hi))  # outside, infinite or NaN
             x = np.where(done, x, np.where(out, mid, sec))
             done |= stuck & ~out
-            fx = f(x)
+            at_x = self.residual(x, Vx, Vy, theta)
+            fx = at_x[0]
             left = (np.sign(fx) == np.sign(flo)) & ~done
             right = ~left & ~done
             # The end kept twice in a row has its value halved (Illinois).
@@ -330,7 +333,7 @@ class Rotor:
             if np.all(done):
                 break
             prev = x
-        return x
+        return x, at_x
 
     def lump(self, per_length):
         """Point loads at the stations from loads per unit length (last axis): the trapezoid rule over

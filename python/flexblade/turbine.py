@@ -81,9 +81,13 @@ def cross(a, b):
 
 
 def rot(axis, angle):
+    """The rotation by `angle` about x̄1, x̄2 or x̄3 (axis 0, 1, 2)."""
     c, s = math.cos(angle), math.sin(angle)
-    return {0: np.array([[1, 0, 0], [0, c, -s], [0, s, c]]), 1: np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]),
-            2: np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])}[axis]
+    if axis == 0:
+        return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+    if axis == 1:
+        return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
 class Wind:

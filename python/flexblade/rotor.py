@@ -69,7 +69,7 @@ def update(reads, inertia, j_hub, k_gen, om, dt, acc, h):
     return (t_gen + sum(hub_torque(r, h) + ib * acc for r, ib in zip(reads, inertia))) / (j_hub + sum(inertia))
 
 
-def hub_step(insts, t, dt, om, acc_prev, reads, inertia, j_hub, k_gen, h, iterate, tol):
+def hub_step(insts, t, dt, om, acc_prev, reads, inertia, j_hub, k_gen, h, iterate, tol, memo=None):
     """One communication step of the hub and the blades; returns (hub acceleration, blade reads,
     number of blade steps taken).
 
@@ -88,7 +88,7 @@ def hub_step(insts, t, dt, om, acc_prev, reads, inertia, j_hub, k_gen, h, iterat
     if not iterate:
         return acc, take(acc), 1
     return iterate_hub([b.fmu for b in insts], take, lambda r, a: update(r, inertia, j_hub, k_gen, om, dt, a, h), acc,
-                       lambda res, a: abs(res) < tol * (abs(a) + 1e-4), t)
+                       lambda res, a: abs(res) < tol * (abs(a) + 1e-4), t, memo)
 
 
 def iterate_hub(fmus, take, fixed_point, acc, converged, t, memo=None):
@@ -153,6 +153,7 @@ def run_rotor(fmu, stop, dt, j_hub=0.0, k_gen=0.0, omega0=0.0, params=None, blad
         jac = j_hub + sum(inertia)
         t, acc_prev = 0.0, 0.0
         iterations = []
+        memo = {}  # the hub iteration's last secant slope (`iterate_hub`)
         n = int(round(stop / dt))
 
         def record():
@@ -173,7 +174,7 @@ def run_rotor(fmu, stop, dt, j_hub=0.0, k_gen=0.0, omega0=0.0, params=None, blad
                 acc = (om_next - om) / dt
                 reads = [b.read() for b in insts]
             else:
-                acc, reads, k = hub_step(insts, t, dt, om, acc_prev, reads, inertia, j_hub, k_gen, h, iterate, tol)
+                acc, reads, k = hub_step(insts, t, dt, om, acc_prev, reads, inertia, j_hub, k_gen, h, iterate, tol, memo)
                 iterations.append(k)
             t, om, acc_prev = (i + 1) * dt, om + dt * acc, acc
             record()

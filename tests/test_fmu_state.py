@@ -19,6 +19,17 @@ def step_and_record(inst, t, n):
     return t, np.array(rows)
 
 
+def continues_twice(inst, state, first):
+    """From `state`, just set: ten steps give `first` bit for bit; set again (a state is not consumed),
+    ten steps give it again. Frees the state."""
+    for again in range(2):
+        if again:
+            inst.fmu.setFMUState(state)
+        _, rows = step_and_record(inst, 1.0, 10)
+        assert np.array_equal(first, rows)
+    inst.fmu.freeFMUState(state)
+
+
 def test_save_step_restore_step_is_bit_identical(instance):
     inst = instance()
     co_simulate(inst, uniform_steps(H, 1.0), {"P1": 1.2e5})
@@ -30,13 +41,7 @@ def test_save_step_restore_step_is_bit_identical(instance):
     inst.fmu.setFMUState(state)
     assert inst.get_reals(COMPARED) == here
     assert inst.get("F_ext.x1") == 500.0
-    _, second = step_and_record(inst, 1.0, 10)
-    assert np.array_equal(first, second)
-    # the same state can be set again (it is not consumed)
-    inst.fmu.setFMUState(state)
-    _, third = step_and_record(inst, 1.0, 10)
-    assert np.array_equal(first, third)
-    inst.fmu.freeFMUState(state)
+    continues_twice(inst, state, first)
 
 
 def test_state_set_after_reset_and_a_new_scene_continues_identically(instance):
@@ -54,13 +59,7 @@ def test_state_set_after_reset_and_a_new_scene_continues_identically(instance):
     inst.fmu.setFMUState(state)
     assert inst.get("alpha") == 0.05 and inst.get("reduction") == 1 and inst.get("n_dof") == 33
     assert inst.get_reals(COMPARED) == here
-    _, second = step_and_record(inst, 1.0, 10)
-    assert np.array_equal(first, second)
-    # and back into the rebuilt scene as a rollback
-    inst.fmu.setFMUState(state)
-    _, third = step_and_record(inst, 1.0, 10)
-    assert np.array_equal(first, third)
-    inst.fmu.freeFMUState(state)
+    continues_twice(inst, state, first)  # the second time into the rebuilt scene, as a rollback
 
 
 def test_serialized_state_continues_identically_in_a_fresh_instance(fmu_path, instance):

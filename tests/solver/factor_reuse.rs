@@ -5,15 +5,20 @@
 
 use flexblade::scene::{Inputs, Outputs, Scene, SceneConfig};
 
-fn run(cfg: &SceneConfig, steps: usize) -> (Vec<Outputs>, u64) {
+fn run(cfg: &SceneConfig, n: usize) -> (Vec<Outputs>, u64) {
     let mut s = Scene::new(cfg).unwrap();
-    let out = (0..steps)
+    let out = steps(&mut s, cfg.dt, n);
+    (out, s.system().factorizations)
+}
+
+/// The outputs after each of `n` steps of `dt` without inputs.
+fn steps(s: &mut Scene, dt: f64, n: usize) -> Vec<Outputs> {
+    (0..n)
         .map(|_| {
-            s.advance(cfg.dt, &Inputs::default()).unwrap();
+            s.advance(dt, &Inputs::default()).unwrap();
             s.outputs()
         })
-        .collect();
-    (out, s.system().factorizations)
+        .collect()
 }
 
 fn max_abs(v: impl Iterator<Item = f64>) -> f64 {
@@ -56,14 +61,7 @@ fn a_rolled_back_state_continues_bit_for_bit() {
             s.advance(cfg.dt, &Inputs::default()).unwrap();
         }
         let saved = s.state_vector();
-        let continue_run = |s: &mut Scene| -> Vec<Outputs> {
-            (0..100)
-                .map(|_| {
-                    s.advance(cfg.dt, &Inputs::default()).unwrap();
-                    s.outputs()
-                })
-                .collect()
-        };
+        let continue_run = |s: &mut Scene| steps(s, cfg.dt, 100);
         let first = continue_run(&mut s);
         let before = s.system().factorizations;
         s.advance(0.5 * cfg.dt, &Inputs::default()).unwrap();
@@ -86,14 +84,7 @@ fn a_snapshot_rolls_a_scene_back_bit_for_bit() {
         s.advance(cfg.dt, &Inputs::default()).unwrap();
     }
     let snap = s.snapshot();
-    let continue_run = |s: &mut Scene| -> Vec<Outputs> {
-        (0..100)
-            .map(|_| {
-                s.advance(cfg.dt, &Inputs::default()).unwrap();
-                s.outputs()
-            })
-            .collect()
-    };
+    let continue_run = |s: &mut Scene| steps(s, cfg.dt, 100);
     let first = continue_run(&mut s);
     s.advance(0.5 * cfg.dt, &Inputs::default()).unwrap();
     assert!(s.holds(&snap));

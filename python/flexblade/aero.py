@@ -224,7 +224,7 @@ class Rotor:
         components: Vx normal to the rotor plane, Vy in it, against the rotation; shape (..., n)) and
         blade pitch (rad, towards feather; scalar or broadcastable). `twist` replaces the stations'
         twist (the elastic twist added, say). `phi0`, inflow angles of a nearby solution (the last
-        step's), narrows the bracket to ±2e-3 or ±0.02 rad around them where the residual changes sign there
+        step's), narrows the bracket to ±1e-4, ±2e-3 or ±0.02 rad around them where the residual changes sign there
         (the same root, found in fewer iterations). Returns a dict of arrays: Np, Tp (N/m, normal to
         and in the plane, CCBlade's), Mp (N m/m, the pitching moment ½ ρ W² c² cm, positive nose up),
         phi, alpha, a, ap, W, cl, cd, cm."""
@@ -261,14 +261,15 @@ class Rotor:
         if phi0 is None:
             flo, fhi = at(lo, hi)
         else:
-            # Inside CCBlade's first bracket only, so that the root is the one it would find: ±2e-3 rad
-            # around the last root, then ±0.02 rad where that holds no sign change. (With ±0.02 alone the
-            # tip station, whose root lies near 0.01 rad and whose tip loss makes the residual steep
-            # towards φ = 0, took 20 regula-falsi steps where the others took 6.)
+            # Inside CCBlade's first bracket only, so that the root is the one it would find: ±1e-4 rad
+            # around the guess (a turbine step's extrapolated angles are within 5e-5 rad), then ±2e-3
+            # and ±0.02 rad where that holds no sign change. (With ±0.02 alone the tip station, whose
+            # root lies near 0.01 rad and whose tip loss makes the residual steep towards φ = 0, took 20
+            # regula-falsi steps where the others took 6.)
             # The last root itself is evaluated with them: with both ends of a tight bracket it gives
             # the first iterate by inverse quadratic interpolation (two regula-falsi steps fewer).
             p0 = np.clip(np.broadcast_to(phi0, Vx.shape), eps, math.pi / 2)
-            near = [(np.clip(p0 - w, eps, math.pi / 2), np.clip(p0 + w, eps, math.pi / 2)) for w in (2e-3, 0.02)]
+            near = [(np.clip(p0 - w, eps, math.pi / 2), np.clip(p0 + w, eps, math.pi / 2)) for w in (1e-4, 2e-3, 0.02)]
             flo, fhi, fl, fh, f0 = at(lo, hi, *near[0], p0)
             todo = flo * fhi <= 0
             for k, (near_lo, near_hi) in enumerate(near):

@@ -181,6 +181,7 @@ class Rotor:
         self._rows = np.ascontiguousarray(table.transpose(1, 2, 0)).reshape(-1, 3)
         self._row0 = np.arange(len(self.r)) * self._grid_len
         self._grid0 = grid[0]
+        self._losses = loss_constants(self.r, self.chord, self.Rhub, self.Rtip, self.B)
 
     @classmethod
     def nrel5mw(cls, examples, hub_radius=1.5, tip_radius=63.0, rho=1.225):
@@ -217,7 +218,7 @@ class Rotor:
     def residual(self, phi, Vx, Vy, theta):
         """CCBlade's inductionFactors (all options on) at inflow angle φ: (fzero, a, ap, cl, cd, cm)."""
         cl, cd, cm = self.coefficients(phi - theta)
-        return induction(phi, self.r, self.chord, self.Rhub, self.Rtip, cl, cd, self.B, Vx, Vy) + (cl, cd, cm)
+        return induction(phi, self.r, self.chord, self.Rhub, self.Rtip, cl, cd, self.B, Vx, Vy, self._losses) + (cl, cd, cm)
 
     def solve(self, Vx, Vy, pitch=0.0, twist=None, phi0=None):
         """Loads per unit length at every station for inflow (Vx, Vy) (m/s, CCBlade's blade-aligned
@@ -358,19 +359,25 @@ def ccblade_radii(r, Rhub, Rtip):
     return out
 
 
-def induction(phi, r, chord, Rhub, Rtip, cl, cd, B, Vx, Vy):
+def loss_constants(r, chord, Rhub, Rtip, B):
+    """What `induction` needs of the stations alone: the exponents' numerators of Prandtl's tip and hub
+    losses, −(B/2)(Rtip − r)/r and −(B/2)(r − Rhub)/Rhub, and the local solidity over four, σ'/4."""
+    return -(B / 2.0) * (Rtip - r) / r, -(B / 2.0) * (r - Rhub) / Rhub, B / 2.0 / math.pi * chord / r / 4.0
+
+
+def induction(phi, r, chord, Rhub, Rtip, cl, cd, B, Vx, Vy, losses=None):
     """CCBlade's `inductionFactors` with drag, hub and tip losses and wake rotation, vectorized:
-    (fzero, a, ap)."""
-    sigma_p = B / 2.0 / math.pi * chord / r
+    (fzero, a, ap). `losses`: `loss_constants` of the stations, when the caller keeps them."""
+    tip, hub, sigma4 = loss_constants(r, chord, Rhub, Rtip, B) if losses is None else losses
     sphi, cphi = np.sin(phi), np.cos(phi)
     cn = cl * cphi + cd * sphi
     ct = cl * sphi - cd * cphi
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        Ftip = 2.0 / math.pi * np.arccos(np.exp(-(B / 2.0 * (Rtip - r) / (r * np.abs(sphi)))))
-        Fhub = 2.0 / math.pi * np.arccos(np.exp(-(B / 2.0 * (r - Rhub) / (Rhub * np.abs(sphi)))))
-        F = Ftip * Fhub
-        k = sigma_p * cn / 4.0 / F / sphi / sphi
-        kp = sigma_p * ct / 4.0 / F / sphi / cphi
+        inv = 1.0 / np.abs(sphi)
+        F = np.arccos(np.exp(tip * inv)) * np.arccos(np.exp(hub * inv)) * (4.0 / math.pi ** 2)
+        base = sigma4 / F / sphi
+        k = base * cn / sphi
+        kp = base * ct / cphi
         # Momentum region first; Buhl's correction (k > 2/3) and the propeller brake region (φ ≤ 0) only
         # where some station needs them (each a few percent of the turbine's stations and steps).
         a = k / (1 + k)
@@ -386,8 +393,7 @@ def induction(phi, r, chord, Rhub, Rtip, cl, cd, B, Vx, Vy):
         if brake:
             a = np.where(positive, a, np.where(k > 1, k / (k - 1), 0.0))
         ap = kp / (1 - kp)
-        lambda_r = Vy / Vx
-        swirl = cphi / lambda_r * (1 - kp)
+        swirl = cphi * (Vx / Vy) * (1 - kp)  # cos φ / λ_r (1 − k'), λ_r = Vy / Vx
         fzero = sphi / (1 - a) - swirl
         if brake:
             fzero = np.where(positive, fzero, sphi * (1 - k) - swirl)

@@ -72,6 +72,14 @@ class TurbineError(RuntimeError):
     """A run that cannot go on: the message names the time and the cause."""
 
 
+def station_motion(reads):
+    """The stations' positions, velocities, orientations R (= dcmᵀ) and angular velocities of the
+    three blades' reads, (3, n, 3), (3, n, 3), (3, n, 3, 3), (3, n, 3), from one stacked array."""
+    st = np.stack([r["stations"] for r in reads])
+    b, n = st.shape[:2]
+    return st[..., 0:3], st[..., 3:6], st[..., 6:15].reshape(b, n, 3, 3).transpose(0, 1, 3, 2), st[..., 15:18]
+
+
 def cross(a, b):
     """a × b over the last axis (length 3), as np.cross gives it; np.cross's axis handling cost 40 µs a
     call on the stations' arrays, six calls a step."""
@@ -130,6 +138,7 @@ class Blade(rotor.Blade):
         head["x"], head["v"] = st[:, 0:3], st[:, 3:6]
         head["R"] = st[:, 6:15].reshape(self.n, 3, 3).transpose(0, 2, 1)  # R = dcmᵀ
         head["w"] = st[:, 15:18]
+        head["stations"] = st
         return head
 
     def set_loads(self, f_blade, m_blade):
@@ -240,9 +249,7 @@ class Turbine:
         """Point loads (blade-frame components) of every station from its motion now, and the
         fixed-frame loads, for the power and thrust: (F_blade, M_blade, F_fixed, M_fixed), each
         (3 blades, n, 3)."""
-        x = np.stack([r["x"] for r in self.reads])
-        v = np.stack([r["v"] for r in self.reads])
-        R = np.stack([r["R"] for r in self.reads])
+        x, v, R, _ = station_motion(self.reads)
         if not self.motion_in_inflow:
             hub = np.array([0.0, 0.0, HUB_HEIGHT])
             v = cross(self.omega * self.axis, x - hub)
@@ -319,24 +326,26 @@ class Turbine:
             self.reads = reads
         self.t, self.omega, self.acc = t + h, self.omega + h * acc, acc
         # Power and thrust of the loads held over the step, at its end.
-        v = np.stack([r["v"] for r in self.reads])
-        w = np.stack([r["w"] for r in self.reads])
-        Rn = np.stack([r["R"] for r in self.reads])
+        xn, v, Rn, w = station_motion(self.reads)
         Fn, Mn = np.einsum("bsij,bsj->bsi", Rn, Fb), np.einsum("bsij,bsj->bsi", Rn, Mb)
         row = {"time": self.t, "wind": self.wind.hub(self.t), "rotor_speed": self.omega,
                "azimuth": self.reads[0]["rotor.azimuth"], "pitch": self.pitch, "gen_torque": self.gen_torque,
                "gen_power": GEN_EFF * self.gen_torque * GEAR * self.omega,
                "aero_power": float(np.sum(Fn * v) + np.sum(Mn * w)), "thrust": float(np.sum(Fn @ self.axis)),
                # The station forces' moment about the shaft axis (CCBlade's Q; the pitching moments left out).
-               "aero_torque": float(np.sum(cross(np.stack([r["x"] for r in self.reads]) - np.array([0.0, 0.0, HUB_HEIGHT]), Fn) @ self.axis)),
+               "aero_torque": float(np.sum(cross(xn - np.array([0.0, 0.0, HUB_HEIGHT]), Fn) @ self.axis)),
                "iterations": iterations}
+        # The undeformed coned tip in the hub frame (Hᵀ, H = R_x2(tilt)): H R_x1(ψ) (X, 0, Z) with
+        # X = ρ sin β, Z = ρ cos β, ρ = h + L; out of plane is along ē1, in plane along
+        # ē1 × R_x1(ψ)(X, 0, Z) / Z = (0, −cos ψ, −sin ψ).
+        rho = HUB_RADIUS + self.length
+        X, Z = rho * math.sin(PRECONE), rho * math.cos(PRECONE)
         for k, r in enumerate(self.reads):
-            tip = np.array([r["tip.x1"], r["tip.x2"], r["tip.x3"]])
-            hub = np.array([0.0, 0.0, HUB_HEIGHT])
-            tip0 = hub + self.hub_r @ rot(0, r["rotor.azimuth"]) @ rot(1, PRECONE) @ np.array([0.0, 0.0, HUB_RADIUS + self.length])
-            along = cross(self.axis, tip0 - hub)
-            row[f"tip_oop_{k + 1}"] = float((tip - tip0) @ self.axis)
-            row[f"tip_ip_{k + 1}"] = float((tip - tip0) @ along / np.linalg.norm(along))
+            e = self.hub_r.T @ np.array([r["tip.x1"], r["tip.x2"], r["tip.x3"] - HUB_HEIGHT])
+            sp, cp = math.sin(r["rotor.azimuth"]), math.cos(r["rotor.azimuth"])
+            d1, d2, d3 = e[0] - X, e[1] + sp * Z, e[2] - cp * Z
+            row[f"tip_oop_{k + 1}"] = float(d1)
+            row[f"tip_ip_{k + 1}"] = float(-cp * d2 - sp * d3)
             row[f"root_M_flap_{k + 1}"] = r["root.M_flap"]
             row[f"root_M_edge_{k + 1}"] = r["root.M_edge"]
         return row

@@ -269,15 +269,19 @@ class Rotor:
             # regula-falsi steps where the others took 6.)
             # The last root itself is evaluated with them: with both ends of a tight bracket it gives
             # the first iterate by inverse quadratic interpolation (two regula-falsi steps fewer).
-            p0 = np.clip(np.broadcast_to(phi0, Vx.shape), eps, math.pi / 2)
-            near = [(np.clip(p0 - w, eps, math.pi / 2), np.clip(p0 + w, eps, math.pi / 2)) for w in (1e-4, 2e-3, 0.02)]
-            flo, fhi, fl, fh, f0 = at(lo, hi, *near[0], p0)
-            todo = flo * fhi <= 0
-            for k, (near_lo, near_hi) in enumerate(near):
-                if k > 0:
-                    if not np.any(todo):
-                        break
+            # (np.minimum and np.maximum rather than np.clip, whose Python wrapper costs more than
+            # the arithmetic on 57 stations.)
+            inside = lambda p: np.minimum(np.maximum(p, eps), math.pi / 2)  # noqa: E731
+            p0 = inside(np.broadcast_to(phi0, Vx.shape))
+            for k, w in enumerate((1e-4, 2e-3, 0.02)):
+                near_lo, near_hi = inside(p0 - w), inside(p0 + w)
+                if k == 0:
+                    flo, fhi, fl, fh, f0 = at(lo, hi, near_lo, near_hi, p0)
+                    todo = flo * fhi <= 0
+                elif np.any(todo):
                     fl, fh = at(near_lo, near_hi)
+                else:
+                    break
                 tight = todo & (fl * fh <= 0) & (near_lo < near_hi)
                 lo, hi = np.where(tight, near_lo, lo), np.where(tight, near_hi, hi)
                 flo, fhi = np.where(tight, fl, flo), np.where(tight, fh, fhi)
@@ -307,34 +311,35 @@ class Rotor:
                         + hi * flo * f0 / ((fhi - flo) * (fhi - f0)))
             first = np.where((lo < p0) & (p0 < hi), quad, np.nan)
         # Every bracket has lo < hi, and x stays within it.
-        for _ in range(200):
-            mid = 0.5 * (lo + hi)
-            with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            for _ in range(200):
+                mid = 0.5 * (lo + hi)
                 sec = np.where(fhi != flo, hi - fhi * (hi - lo) / (fhi - flo), mid)
-            if first is not None:
-                # The first iterate from the three points where they give one inside the bracket.
-                sec = np.where((first > lo) & (first < hi), first, sec)
-                first = None
-            stuck = (sec == lo) | (sec == hi)
-            out = ~((sec >= lo) & (sec <= hi))  # outside, infinite or NaN
-            x = np.where(done, x, np.where(out, mid, sec))
-            done |= stuck & ~out
-            at_x = self.residual(x, Vx, Vy, theta)
-            fx = at_x[0]
-            left = (np.sign(fx) == np.sign(flo)) & ~done
-            right = ~left & ~done
-            # The end kept twice in a row has its value halved (Illinois).
-            lo, flo, fhi = np.where(left, x, lo), np.where(left, fx, flo), np.where(left & (side == 1), 0.5 * fhi, fhi)
-            hi, fhi, flo = np.where(right, x, hi), np.where(right, fx, fhi), np.where(right & (side == -1), 0.5 * flo, flo)
-            side = np.where(left, 1, np.where(right, -1, side))
-            # x is now an end of the bracket, with its own residual: the secant through the bracket
-            # estimates its distance to the root (an overestimate where an end's value was halved).
-            with np.errstate(divide="ignore", invalid="ignore"):
-                near_root = np.abs(fx) * (hi - lo) <= XTOL * np.abs(fhi - flo)
-            done |= (np.abs(hi - lo) <= XTOL) | (np.abs(x - prev) <= XTOL) | (fx == 0) | near_root
-            if np.all(done):
-                break
-            prev = x
+                if first is not None:
+                    # The first iterate from the three points where they give one inside the bracket.
+                    sec = np.where((first > lo) & (first < hi), first, sec)
+                    first = None
+                stuck = (sec == lo) | (sec == hi)
+                out = ~((sec >= lo) & (sec <= hi))  # outside, infinite or NaN
+                x = np.where(done, x, np.where(out, mid, sec))
+                done |= stuck & ~out
+                at_x = self.residual(x, Vx, Vy, theta)
+                fx = at_x[0]
+                going = ~done
+                left = (np.sign(fx) == np.sign(flo)) & going
+                right = going & ~left
+                # The end kept twice in a row has its value halved (Illinois).
+                lo, flo, fhi = np.where(left, x, lo), np.where(left, fx, flo), np.where(left & (side == 1), 0.5 * fhi, fhi)
+                hi, fhi, flo = np.where(right, x, hi), np.where(right, fx, fhi), np.where(right & (side == -1), 0.5 * flo, flo)
+                side = np.where(left, 1, np.where(right, -1, side))
+                # x is now an end of the bracket, with its own residual: the secant through the bracket
+                # estimates its distance to the root (an overestimate where an end's value was halved).
+                width = hi - lo
+                near_root = np.abs(fx) * width <= XTOL * np.abs(fhi - flo)
+                done |= (width <= XTOL) | (np.abs(x - prev) <= XTOL) | (fx == 0) | near_root
+                if np.all(done):
+                    break
+                prev = x
         return x, at_x
 
     def lump(self, per_length):

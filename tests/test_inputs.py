@@ -61,3 +61,26 @@ def test_prescribed_rotor_speed_is_interpolated_over_the_step(instance):
     assert inst.get("rotor.speed") == pytest.approx(1.0, abs=1e-4)
     inst.fmu.doStep(currentCommunicationPoint=1.0, communicationStepSize=1.0)
     assert inst.get("rotor.azimuth") == pytest.approx(1.5, abs=1e-4)
+
+
+def test_real_access_reads_and_sets_what_fmpy_does(instance):
+    """`flexblade.fmi.RealAccess` (fmi2GetReal/fmi2SetReal through arrays allocated once, what the
+    rotor and turbine masters use) against fmpy's own getReal and setReal: the same values both ways,
+    a value the FMU refuses raises fmpy's FMICallException and leaves the input as it was."""
+    from fmpy.fmi1 import FMICallException
+    from flexblade.fmi import RealAccess
+    inst = instance()
+    co_simulate(inst, [0.02] * 10, {"load_stations": "10, 20, 30"})
+    outs = [inst.vars[n].valueReference for n in ("tip.x1", "root.F1", "station[2].x3", "station[3].dcm12", "rotor.speed")]
+    reader = RealAccess(inst.fmu, outs)
+    got = reader.get()
+    assert list(got) == inst.fmu.getReal(outs)
+    got[0] += 1.0  # a copy: the next read is not disturbed
+    assert list(reader.get()) == inst.fmu.getReal(outs)
+    ins = [inst.vars[n].valueReference for n in ("F_station[2].x1", "M_station[3].x2", "pitch")]
+    writer = RealAccess(inst.fmu, ins)
+    writer.set([125.0, -3.5, 0.01])
+    assert inst.fmu.getReal(ins) == [125.0, -3.5, 0.01]
+    with pytest.raises(FMICallException):
+        writer.set([float("nan"), 0.0, 0.0])
+    assert inst.fmu.getReal(ins) == [125.0, -3.5, 0.01]

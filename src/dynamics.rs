@@ -135,7 +135,15 @@ pub struct State {
     /// Where the Newton iteration matrix K̂ that the next step starts from was assembled
     /// (`KSource`); none before the first step.
     pub k_source: Option<Box<KSource>>,
+    /// Each station's motion at this state where the step's power took it (`System::station_kinematics`
+    /// of the stations with a load), none elsewhere: the outputs read it instead of computing it again.
+    /// Derived from the rest, never serialized, and cleared wherever the state is changed in place.
+    pub station_motion: Vec<Option<StationMotion>>,
 }
+
+/// A station's position, velocity, orientation R exp(φ̃) and angular velocity, fixed-frame components
+/// (`System::station_kinematics`).
+pub type StationMotion = (Vector3<f64>, Vector3<f64>, nalgebra::Matrix3<f64>, Vector3<f64>);
 
 /// The iterate and step length K̂ was last assembled and factorized at: K̂ is a function of them
 /// alone, so a state that carries its source continues exactly (bit for bit) in any instance, which
@@ -186,6 +194,8 @@ impl State {
         let mut station_loads = std::mem::take(&mut self.station_loads);
         station_loads.clone_from(&o.station_loads);
         let mut k_source = self.k_source.take();
+        let mut station_motion = std::mem::take(&mut self.station_motion);
+        station_motion.clone_from(&o.station_motion);
         frames.clone_from(&o.frames);
         frame_times.clone_from(&o.frame_times);
         z.clone_from(&o.z);
@@ -198,7 +208,7 @@ impl State {
             (_, theirs) => k_source = theirs.clone(),
         }
         // Every other field is Copy (the compiler checks that here).
-        *self = State { frames, frame_times, z, zd, zdd, acc, lam, lam_out, k_source, station_loads, ..*o };
+        *self = State { frames, frame_times, z, zd, zdd, acc, lam, lam_out, k_source, station_loads, station_motion, ..*o };
     }
 
     /// Records this iterate as the source of K̂ for steps of length dt (no allocation once recorded).
@@ -305,6 +315,7 @@ impl State {
         let _ = take(1);
         let station_loads = take(6 * ns).chunks_exact(6).map(|c| std::array::from_fn(|i| c[i])).collect();
         Ok(State {
+            station_motion: Vec::new(),
             t: v[0],
             frames: fr,
             frame_times,
@@ -700,8 +711,9 @@ impl System {
         f.xc + f.r * (Vector3::new(0.0, 0.0, s3) + o.displacement(self.model.body_slice(body, &s.z)))
     }
 
-    /// Power of the external loads and of structural damping at a state.
-    fn powers(&self, s: &State, inputs: &StepInputs) -> (f64, f64) {
+    /// Power of the external loads and of structural damping at a state; keeps the loaded stations'
+    /// motion it takes in the state (`State::station_motion`).
+    fn powers(&self, s: &mut State, inputs: &StepInputs) -> (f64, f64) {
         let lp = &self.load_point;
         let fr = &s.frames[lp.body];
         let (local, fixed) = match &self.pulse {
@@ -710,16 +722,22 @@ impl System {
         };
         let force = fr.r * local + fixed + inputs.f_ext;
         let mut p_ext = force.dot(&self.point_velocity(lp.body, &lp.observer, lp.s3, s));
+        let mut motion = std::mem::take(&mut s.station_motion);
+        motion.clear();
         for (i, l) in s.station_loads.iter().enumerate() {
             if l.iter().all(|v| *v == 0.0) {
+                motion.push(None);
                 continue;
             }
             let (f, m) = (Vector3::new(l[0], l[1], l[2]), Vector3::new(l[3], l[4], l[5]));
-            let (_, v, q, w) = self.station_kinematics(i, s);
+            let kin = self.station_kinematics(i, s);
+            motion.push(Some(kin));
+            let (_, v, q, w) = kin;
             // Blade-frame loads turn with the station: R exp(φ̃) F_b.
             let (f, m) = if self.settings.station_loads_follow { (q * f, q * m) } else { (f, m) };
             p_ext += f.dot(&v) + m.dot(&w);
         }
+        s.station_motion = motion;
         if inputs.root_torque != 0.0 {
             let b = &self.model.bodies[0];
             let ma = self.motion(0, &b.node_a, 0.0, s);
@@ -879,6 +897,7 @@ impl System {
     /// their dephasing made tip x̄1(2 s) wander by ±3e-7 m between Δt = 2.5e-3 and 3e-5 s.)
     pub fn initialize(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
         let nd = self.model.n_dof();
+        s.station_motion.clear();
         self.set_station_loads(s, inputs);
         self.factored.invalidate();
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
@@ -1227,6 +1246,7 @@ impl System {
         let mut s = self.copy_of(s0);
         s.t = t_end;
         s.lam_out.clear();
+        s.station_motion.clear();
         self.set_station_loads(&mut s, inputs);
         self.newton_increments.clear();
         for f in s.frames.iter_mut() {
@@ -1398,7 +1418,7 @@ impl System {
         s.updates = updates;
         s.f_ext = inputs.f_ext;
         s.root_torque = inputs.root_torque;
-        let (pe, pd) = self.powers(&s, inputs);
+        let (pe, pd) = self.powers(&mut s, inputs);
         s.work_ext += 0.5 * (s0.power_ext + pe) * dt;
         s.work_damp += 0.5 * (s0.power_damp + pd) * dt;
         s.power_ext = pe;

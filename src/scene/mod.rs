@@ -310,6 +310,7 @@ impl Scene {
             station_loads: vec![[0.0; 6]; station_radii.len()],
             hub_x: Vector3::zeros(),
             hub_theta: Vector3::zeros(),
+            station_motion: Vec::new(),
         };
         let speed = fe_bodies.as_ref().and_then(|fe| crate::cms::speed::SpeedCheck::new(fe, &model, speed_range::MODES, reductions.contains(&Reduction::FixedFree))).map(|check| speed_range::SpeedWatch::new(check, state.frames.clone(), state.hub_pose(), omega_modes, cfg.modes.trim().eq_ignore_ascii_case("auto")));
         let mut sys = System::new(model, settings, load_point, stations, pulse);
@@ -742,7 +743,9 @@ impl Scene {
     pub fn station_outputs(&self) -> Vec<StationOutput> {
         (0..self.sys.stations.len())
             .map(|i| {
-                let (x, v, q, w) = self.sys.station_kinematics(i, &self.state);
+                // The step's power took the loaded stations' motion at this state already.
+                let cached = self.state.station_motion.get(i).copied().flatten();
+                let (x, v, q, w) = cached.unwrap_or_else(|| self.sys.station_kinematics(i, &self.state));
                 StationOutput { x: x.into(), v: v.into(), dcm: std::array::from_fn(|k| q.column(k).into()), omega: w.into() }
             })
             .collect()

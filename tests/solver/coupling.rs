@@ -170,6 +170,29 @@ fn loaded(dt: f64, frame: StationLoadFrame) -> SceneConfig {
     }
 }
 
+/// The outputs' station motion is the one the step's power took (`State::station_motion`) where a
+/// station is loaded, computed afresh elsewhere: on the spinning Section 5 blade with four stations,
+/// two loaded (a blade-frame force and moment) and two not, the outputs after every step equal, bit
+/// for bit, those of a scene given the same state through its state vector (which carries no such
+/// motion), and the loaded stations' motion follows the loads as they change.
+#[test]
+fn the_outputs_station_motion_is_the_states_own() {
+    let cfg = SceneConfig { load_stations: "11.2, 22.4, 33.6, 44.8".into(), station_load_frame: StationLoadFrame::Blade, ..SceneConfig::default() };
+    let mut s = Scene::new(&cfg).unwrap();
+    let mut fresh = Scene::new(&cfg).unwrap();
+    let mut inputs = Inputs::default();
+    for k in 0..200 {
+        let a = (k as f64 * 0.05).sin();
+        inputs.f_station[1] = [2e3 * a, -300.0, 0.0];
+        inputs.m_station[3] = [0.0, 50.0 * a, -100.0];
+        s.advance(cfg.dt, &inputs).unwrap();
+        fresh.set_state_vector(&s.state_vector()).unwrap();
+        let (got, want) = (s.outputs().stations, fresh.outputs().stations);
+        assert!(got == want, "step {k}: station outputs {got:?} against {want:?}");
+    }
+    assert!(s.state().station_motion.iter().map(Option::is_some).eq([false, true, false, true]), "{:?}", s.state().station_motion);
+}
+
 /// Power: each step's increment of `work.external` equals ½ (P_n + P_{n+1}) Δt with P = Σ F·v + M·ω
 /// from the station outputs (1e-12 relative), fixed-frame and blade-frame loads with moments; and,
 /// with forces alone, Σ F·(x_{n+1} − x_n) approaches `work.external` as O(Δt²): about 4 times closer

@@ -35,6 +35,9 @@ pub struct SpeedWatch {
     tolerance: f64,
     /// Whether the modes were chosen by `modes = "auto"`.
     auto: bool,
+    /// The error at the modes' own speed when it misses `TOLERANCE` already (said when the scene is
+    /// built): then no speed is accurate and nothing is watched; a failing step names it instead.
+    own_error: Option<f64>,
     warned: bool,
     /// How many estimates were evaluated (each a reduced modal analysis and a few dense solves).
     pub estimates: std::cell::Cell<usize>,
@@ -58,7 +61,7 @@ impl SpeedWatch {
     }
 
     pub fn new(check: SpeedCheck, frames: Vec<Frame>, hub: HubPose, modes_omega: f64, auto: bool) -> Self {
-        SpeedWatch { check, frames, hub, modes_omega, good: (modes_omega, modes_omega), bad: (None, None), tolerance: TOLERANCE, auto, warned: false, estimates: std::cell::Cell::new(0) }
+        SpeedWatch { check, frames, hub, modes_omega, good: (modes_omega, modes_omega), bad: (None, None), tolerance: TOLERANCE, auto, own_error: None, warned: false, estimates: std::cell::Cell::new(0) }
     }
 
     /// The estimate at the modes' own speed: a message when the basis misses the tolerance even there.
@@ -73,7 +76,11 @@ impl SpeedWatch {
             return None;
         }
         (e > TOLERANCE).then(|| {
+            // No speed is accurate: probing for a range (and bisecting its edges) found nothing to
+            // say, at the cost of 17 modal analyses of the full FE model for the paper's fixed-free
+            // model of Section 5, three times its 30 s of stepping.
             self.warned = true;
+            self.own_error = Some(e);
             format!(
                 "warning: at modes_omega = {:.3} rad/s itself the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times that speed are {}up to {:.2} % off the full FE model's (tolerance {:.0} %): keep more modes (modes, modes = auto)",
                 self.modes_omega,
@@ -149,7 +156,7 @@ impl Scene {
     /// speed, rad/s), and logs a warning the first time it lies outside. Nothing for a full FE model.
     pub(super) fn check_speed(&mut self, omega: f64) {
         let Some(mut w) = self.speed.take() else { return };
-        if w.tolerance >= 1.0 {
+        if w.tolerance >= 1.0 || w.own_error.is_some() {
             self.speed = Some(w);
             return;
         }
@@ -176,7 +183,17 @@ impl Scene {
     /// Why a step may fail or be inaccurate at this rotor speed, if it lies outside the reduced
     /// model's accurate range.
     pub(super) fn speed_note(&self, omega: f64) -> Option<String> {
-        self.speed.as_ref().filter(|w| w.tolerance < 1.0 && w.outside(omega.abs())).map(|w| w.note(omega.abs()))
+        let w = self.speed.as_ref()?;
+        if let Some(e) = w.own_error {
+            return Some(format!(
+                "the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times the speed are {}up to {:.2} % off the full FE model's even at modes_omega = {:.3} rad/s (tolerance {:.0} %): keep more modes (modes, modes = auto) or use the full FE model (reduction = 0)",
+                if w.check.is_exact() { "" } else { "estimated " },
+                100.0 * e,
+                w.modes_omega,
+                100.0 * TOLERANCE
+            ));
+        }
+        (w.tolerance < 1.0 && w.outside(omega.abs())).then(|| w.note(omega.abs()))
     }
 }
 

@@ -81,6 +81,24 @@ fn a_failure_at_the_modes_own_speed_does_not_blame_the_speed() {
     assert!(err.contains("Newton did not converge") && !err.contains("outside the range"), "{err}");
 }
 
+/// A basis that misses 1 % at its own speed (the 12 + 3 modes built at 40 rad/s) has no accurate range:
+/// the watch evaluates nothing after the build (it probed and bisected for a range before: 17 modal
+/// analyses of the full FE model for the paper's fixed-free model of Section 5), and a step that fails
+/// (Newton capped at one iteration) names the basis's own error and what to change.
+#[test]
+fn a_basis_that_misses_at_its_own_speed_is_not_watched_and_a_failure_names_it() {
+    let cfg = SceneConfig { dt: 0.005, ..blade_scene(RootJoint::PrescribedSpeed, Reduction::FixedFixed, Some(40.0)) };
+    let mut s = Scene::new(&cfg).unwrap();
+    let built = s.speed_estimates().unwrap();
+    for k in 1..=100 {
+        s.advance(0.01, &Inputs { rotor_speed_in: 0.1 * k as f64, ..Inputs::default() }).unwrap();
+    }
+    assert_eq!(s.speed_estimates().unwrap(), built, "the watch evaluated estimates for a basis with no accurate range");
+    let mut capped = Scene::new(&SceneConfig { max_iterations: 1, rotor_speed0: 40.0, ..cfg }).unwrap();
+    let err = capped.advance(0.01, &Inputs { rotor_speed_in: 40.0, ..Inputs::default() }).unwrap_err().to_string();
+    assert!(err.contains("Newton") && err.contains("even at modes_omega = 40.000 rad/s") && err.contains("keep more modes") && !err.contains("outside the range"), "{err}");
+}
+
 /// The default model's modes default to |rotor_speed0| without the scene load and to Omega_n with it
 /// (the Section 5 scene).
 #[test]

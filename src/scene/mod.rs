@@ -28,7 +28,7 @@ static BUILDS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(
 /// it is a complete FMU state: the model, its matrices and bases do not change once built, and the
 /// caches (C and K, K̂'s factorization) are keyed by the state they belong to (`State::k_source`).
 /// A master that rolls its FMUs back every step (a hub iteration) copies this instead of the whole
-/// scene: 0.5 ms a copy for the NREL 5-MW blade with 19 stations.
+/// scene, which took 0.5 ms a copy for the NREL 5-MW blade with 19 stations (this, a few µs).
 #[derive(Debug, Clone)]
 pub struct Snapshot {
     build: u64,

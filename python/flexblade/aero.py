@@ -225,7 +225,7 @@ class Rotor:
         components: Vx normal to the rotor plane, Vy in it, against the rotation; shape (..., n)) and
         blade pitch (rad, towards feather; scalar or broadcastable). `twist` replaces the stations'
         twist (the elastic twist added, say). `phi0`, inflow angles of a nearby solution (the last
-        step's), narrows the bracket to ±1e-4, ±2e-3 or ±0.02 rad around them where the residual changes sign there
+        step's, or extrapolated from the last two), narrows the bracket to ±1e-4, ±2e-3 or ±0.02 rad around them where the residual changes sign there
         (the same root, found in fewer iterations). Returns a dict of arrays: Np, Tp (N/m, normal to
         and in the plane, CCBlade's), Mp (N m/m, the pitching moment ½ ρ W² c² cm, positive nose up),
         phi, alpha, a, ap, W, cl, cd, cm."""
@@ -267,8 +267,8 @@ class Rotor:
             # and ±0.02 rad where that holds no sign change. (With ±0.02 alone the tip station, whose
             # root lies near 0.01 rad and whose tip loss makes the residual steep towards φ = 0, took 20
             # regula-falsi steps where the others took 6.)
-            # The last root itself is evaluated with them: with both ends of a tight bracket it gives
-            # the first iterate by inverse quadratic interpolation (two regula-falsi steps fewer).
+            # The guess itself is evaluated with them: with both ends of a bracket it gives the first
+            # iterate by inverse quadratic interpolation (two regula-falsi steps fewer).
             # (np.minimum and np.maximum rather than np.clip, whose Python wrapper costs more than
             # the arithmetic on 57 stations.)
             inside = lambda p: np.minimum(np.maximum(p, eps), math.pi / 2)  # noqa: E731
@@ -304,8 +304,8 @@ class Rotor:
         done = np.zeros(Vx.shape, dtype=bool)
         first = None
         if phi0 is not None:
-            # Inverse quadratic interpolation through the bracket's ends and the last root, where that
-            # lies inside the bracket (all three are the residual's own values).
+            # Inverse quadratic interpolation through the bracket's ends and the guess, where that lies
+            # inside the bracket (all three are the residual's own values).
             with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
                 quad = (lo * f0 * fhi / ((flo - f0) * (flo - fhi)) + p0 * flo * fhi / ((f0 - flo) * (f0 - fhi))
                         + hi * flo * f0 / ((fhi - flo) * (fhi - f0)))

@@ -117,12 +117,12 @@ def iterate_hub(fmus, take, fixed_point, acc, converged, t, memo=None):
                 return acc, reads, k
             for f, st in zip(fmus, states):
                 f.setFMUstate(st)
-            if prev is None:
-                nxt = acc - res / slope if slope is not None and math.isfinite(slope) and slope != 0.0 else acc + res
+            if prev is not None and res != prev[1]:
+                nxt = acc - res * (acc - prev[0]) / (res - prev[1])  # the secant
+            elif prev is None and slope is not None and math.isfinite(slope) and slope != 0.0:
+                nxt = acc - res / slope  # the secant with the last step's slope
             else:
-                nxt = acc if res == prev[1] else acc - res * (acc - prev[0]) / (res - prev[1])
-                if res == prev[1]:
-                    nxt = acc + res
+                nxt = acc + res  # the fixed-point step
             prev, acc = (acc, res), nxt
         raise RuntimeError(f"the hub equation did not converge in 30 iterations at t = {t:g} s (residual {res:.3e} rad/s²)")
     finally:

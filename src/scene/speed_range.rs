@@ -82,13 +82,16 @@ impl SpeedWatch {
             self.warned = true;
             self.own_error = Some(e);
             format!(
-                "warning: at modes_omega = {:.3} rad/s itself the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times that speed are {}up to {:.2} % off the full FE model's (tolerance {:.0} %): keep more modes (modes, modes = auto)",
+                "warning: at modes_omega = {:.3} rad/s itself the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times that speed are {}: keep more modes (modes, modes = auto)",
                 self.modes_omega,
-                if self.check.is_exact() { "" } else { "estimated " },
-                100.0 * e,
-                100.0 * TOLERANCE
+                self.off_by(e)
             )
         })
+    }
+
+    /// "up to x % off the full FE model's (tolerance 1 %)", "estimated" where the error is.
+    fn off_by(&self, e: f64) -> String {
+        format!("{}up to {:.2} % off the full FE model's (tolerance {:.0} %)", if self.check.is_exact() { "" } else { "estimated " }, 100.0 * e, 100.0 * TOLERANCE)
     }
 
     /// How far beyond the known range a speed may lie and still count as in it, rad/s: 1e-3 of
@@ -186,11 +189,9 @@ impl Scene {
         let w = self.speed.as_ref()?;
         if let Some(e) = w.own_error {
             return Some(format!(
-                "the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times the speed are {}up to {:.2} % off the full FE model's even at modes_omega = {:.3} rad/s (tolerance {:.0} %): keep more modes (modes, modes = auto) or use the full FE model (reduction = 0)",
-                if w.check.is_exact() { "" } else { "estimated " },
-                100.0 * e,
-                w.modes_omega,
-                100.0 * TOLERANCE
+                "the reduced model's {MODES} lowest fixed-base frequencies and those below 3 times the speed are {} even at modes_omega = {:.3} rad/s: keep more modes (modes, modes = auto) or use the full FE model (reduction = 0)",
+                w.off_by(e),
+                w.modes_omega
             ));
         }
         (w.tolerance < 1.0 && w.outside(omega.abs())).then(|| w.note(omega.abs()))

@@ -5,6 +5,7 @@
 //! The numerics (`beam`, `frame`, `substructure`, `assembly`, `newmark`, `scene`) never see FMI;
 //! `fmi2` only marshals, checks the calling sequence and maps errors.
 
+pub mod aero;
 pub mod analysis;
 pub mod assembly;
 pub mod beam;

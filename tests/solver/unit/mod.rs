@@ -1,6 +1,7 @@
 //! The library's unit tests, a module per source file: kept out of the library so that `cargo test`
 //! compiles the library once, not a second time in test mode (issue 21).
 
+mod aero;
 mod beam_element;
 mod beam_table;
 mod cms_nodal;

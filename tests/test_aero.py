@@ -192,3 +192,146 @@ def test_rigid_cp_and_ct_match_roscos_table(rotor, tsr, pitch):
     q = 0.5 * rotor.rho * math.pi * R ** 2
     assert P / (q * U ** 3) == pytest.approx(cp[i, j], rel=2e-2)
     assert T / (q * U ** 2) == pytest.approx(ct[i, j], rel=2e-2)
+
+
+# The compiled kernel (`aero.Compiled`, src/aero/) against the vectorized implementation above, which the
+# tests above hold to CCBlade.
+
+@pytest.fixture(scope="module")
+def compiled(rotor, unzipdir, md):
+    c = aero.Compiled(rotor, pathlib.Path(unzipdir) / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so")
+    yield c
+    c.close()
+
+
+def inflows(rotor, count, seed):
+    """`count` blades of random inflows over the whole range the residual has branches for: the
+    momentum region, Buhl's high induction, the propeller brake (V_x < 0 at some stations) and dead
+    stations (V_x = 0)."""
+    rng = np.random.default_rng(seed)
+    n = len(rotor.r)
+    vx = rng.uniform(-4.0, 25.0, (count, n))
+    vy = rng.uniform(0.3, 1.3, (count, n)) * (1.3 * rotor.r)
+    theta = rotor.twist + rng.uniform(-0.15, 0.6, (count, n))
+    vx[0, 3] = 0.0
+    return vx, vy, theta
+
+
+def test_compiled_bem_finds_the_vectorized_roots(rotor, compiled):
+    """The same algorithm station by station: over 40 blades of random inflows, with no guess and with
+    guesses off by 1e-5 to 0.3 rad (and a NaN one, which is ignored), every inflow angle within 1e-11 rad
+    of the vectorized solve's (the tolerance is 2e-12 rad; measured: identical without guesses) and
+    every load within 1e-9 of the largest, including the high-induction and propeller-brake stations."""
+    vx, vy, theta = inflows(rotor, 40, seed=3)
+    ref = rotor.solve(vx, vy, 0.0, twist=theta)
+    assert np.any(ref["a"] > 0.45) and np.any((ref["phi"] < 0) & (vx != 0)) and np.any(ref["phi"] > math.pi / 2)
+    rng = np.random.default_rng(4)
+    for off in (None, 1e-5, 1e-3, 0.05, 0.3):
+        phi0 = None if off is None else ref["phi"] + off * rng.standard_normal(vx.shape)
+        if phi0 is not None:
+            phi0[1, 2] = np.nan
+        want = ref if phi0 is None else rotor.solve(vx, vy, 0.0, twist=theta, phi0=np.nan_to_num(phi0, nan=0.3))
+        got = compiled.solve(vx, vy, 0.0, twist=theta, phi0=phi0)
+        if phi0 is not None:
+            # The NaN guess is dropped: that station is solved without one.
+            want = {k: v.copy() for k, v in want.items()}
+            lone = rotor.solve(vx[1:2, :], vy[1:2, :], 0.0, twist=theta[1:2, :])
+            for k in want:
+                want[k][1, 2] = lone[k][0, 2]
+        assert np.all(np.abs(got["phi"] - want["phi"]) <= 1e-11), (off, np.abs(got["phi"] - want["phi"]).max())
+        for k in ("Np", "Tp", "Mp", "a", "ap", "W", "cl", "cd", "cm"):
+            scale = np.abs(want[k]).max()
+            assert np.all(np.abs(got[k] - want[k]) <= 1e-9 * scale), (off, k, np.abs(got[k] - want[k]).max() / scale)
+
+
+def test_compiled_bem_refuses_bad_input_naming_it(rotor, compiled, unzipdir, md):
+    vx, vy, theta = inflows(rotor, 2, seed=5)
+    vx[1, 4] = np.nan
+    with pytest.raises(aero.InputError, match="blade 2 station 5: inflow Vx = NaN"):
+        compiled.solve(vx, vy, 0.0, twist=theta)
+    bad = aero.Rotor(rotor.r, np.where(np.arange(len(rotor.r)) == 6, -1.0, rotor.chord), rotor.twist, rotor.polars,
+                     rotor.Rhub, rotor.Rtip)
+    with pytest.raises(aero.InputError, match="station 7: chord = -1 m must be > 0"):
+        aero.Compiled(bad, pathlib.Path(unzipdir) / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so")
+
+
+def station_motion(rotor, seed):
+    """Three blades' station motion as the FMU's `station[i].*` outputs give it, (3, n, 18): the coned,
+    tilted blades at their azimuths, deflected, twisted and moving at random."""
+    from flexblade.turbine import rot
+    rng = np.random.default_rng(seed)
+    n = len(rotor.r)
+    out = np.zeros((3, n, 18))
+    hub = rot(1, math.radians(5.0))
+    for b in range(3):
+        base = hub @ rot(0, 2 * math.pi * b / 3 + 0.4)
+        for i in range(n):
+            tilt = rng.normal(0.0, 0.05, 3)  # the deformed frame's small rotation
+            k = np.array([[0, -tilt[2], tilt[1]], [tilt[2], 0, -tilt[0]], [-tilt[1], tilt[0], 0]])
+            R = base @ rot(1, math.radians(-2.5)) @ (np.eye(3) + k + 0.5 * k @ k)
+            R, _ = np.linalg.qr(R)
+            R *= np.sign(np.diag(R))  # the QR's columns along the original ones
+            x = base @ np.array([rng.normal(0, 1.0), rng.normal(0, 0.3), rotor.r[i]]) + [0.0, 0.0, 90.0]
+            out[b, i, 0:3] = x
+            out[b, i, 3:6] = rng.normal(0.0, 2.0, 3) + np.cross([1.27, 0.0, 0.0], x - [0.0, 0.0, 90.0])
+            out[b, i, 6:15] = R.T.ravel()
+            out[b, i, 15:18] = rng.normal(0.0, 0.5, 3)
+    return out
+
+
+def cross(a, b):
+    """a × b over the last axis."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def numpy_station_loads(rotor, motion, u_hub, shear, axis, omega, rigid_motion, ac_transfer, phi0=None):
+    """The turbine master's aerodynamics as numpy wrote it before it was compiled (the independent
+    transcription the compiled one is checked against): (F_blade, M_blade, F_fixed, M_fixed, Vx, Vy,
+    elastic twist)."""
+    x, v = motion[..., 0:3], motion[..., 3:6]
+    R = motion[..., 6:15].reshape(3, -1, 3, 3).transpose(0, 1, 3, 2)
+    hub = np.array([0.0, 0.0, 90.0])
+    if rigid_motion:
+        v = cross(omega * axis, x - hub)
+    a, c = R[..., :, 2], R[..., :, 1]
+    xb = axis - np.sum(axis * a, axis=-1, keepdims=True) * a
+    xb /= np.linalg.norm(xb, axis=-1, keepdims=True)
+    yb = cross(a, xb)
+    W = -v
+    W[..., 0] += u_hub * (np.maximum(x[..., 2], 1e-3) / 90.0) ** shear
+    Vx, Vy = np.sum(W * xb, axis=-1), np.sum(W * yb, axis=-1)
+    theta = np.arctan2(np.sum(c * xb, axis=-1), np.sum(c * yb, axis=-1))
+    loads = rotor.solve(Vx, Vy, 0.0, twist=rotor.twist + theta, phi0=phi0)
+    Np, Tp, Mp = (rotor.lump(loads[k]) for k in ("Np", "Tp", "Mp"))
+    F = Np[..., None] * xb - Tp[..., None] * yb
+    d = rotor.ac_offset[:, :1] * R[..., :, 0] + rotor.ac_offset[:, 1:] * R[..., :, 1]
+    M = Mp[..., None] * a + (cross(d, F) if ac_transfer else 0.0)
+    Fb, Mb = np.einsum("bsji,bsj->bsi", R, F), np.einsum("bsji,bsj->bsi", R, M)
+    return Fb, Mb, F, M, Vx, Vy, theta
+
+
+def test_compiled_station_loads_equal_the_numpy_transcription(rotor, compiled):
+    """Station loads from station motion (the turbine's aerodynamics, src/aero/stations.rs) against the
+    numpy transcription of the same formulas, on three deflected, twisted, moving blades with shear,
+    for both inflow options and with the aerodynamic centre's arm on and off: the loads within 1e-9 of
+    the largest and the inflow within 1e-12; and `power` (Σ F·v + M·ω, thrust, torque) against the
+    same sums in numpy, within 1e-12 relative."""
+    motion = station_motion(rotor, seed=6)
+    axis = np.array([math.cos(math.radians(5.0)), 0.0, -math.sin(math.radians(5.0))])
+    for rigid, arm in ((False, True), (True, True), (False, False)):
+        compiled.motion_buffer(3)[:] = motion
+        lb, lf, inflow, _ = compiled.station_loads(11.4, 0.2, 90.0, axis, 1.27, rigid_motion=rigid, ac_transfer=arm)
+        want = numpy_station_loads(rotor, motion, 11.4, 0.2, axis, 1.27, rigid, arm)
+        for got, ref, what in ((lb[:, 0], want[0], "F_blade"), (lb[:, 1], want[1], "M_blade"), (lf[:, 0], want[2], "F"),
+                               (lf[:, 1], want[3], "M")):
+            assert np.abs(got - ref).max() <= 1e-9 * np.abs(ref).max(), (rigid, arm, what)
+        for k in range(3):
+            assert np.abs(inflow[k] - want[4 + k]).max() <= 1e-12 * max(1.0, np.abs(want[4 + k]).max()), (rigid, arm, k)
+        R = motion[..., 6:15].reshape(3, -1, 3, 3).transpose(0, 1, 3, 2)
+        F, M = np.einsum("bsij,bsj->bsi", R, lb[:, 0]), np.einsum("bsij,bsj->bsi", R, lb[:, 1])
+        x, v, w = motion[..., 0:3], motion[..., 3:6], motion[..., 15:18]
+        ref = (np.sum(F * v) + np.sum(M * w), np.sum(F @ axis), np.sum(np.cross(x - [0.0, 0.0, 90.0], F) @ axis))
+        got = compiled.power(lb, axis, 90.0)
+        assert np.allclose(got, ref, rtol=1e-12, atol=0.0), (got, ref)

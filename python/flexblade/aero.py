@@ -459,3 +459,145 @@ def evaluate(rotor, Uinf, omega, pitch, precone=0.0, tilt=0.0, shear=0.0, hub_he
         T += rotor.B * t / nsec
         Q += rotor.B * q / nsec
     return T, Q, Q * omega
+
+
+# The rows of the compiled kernel's output (src/aero/abi.rs, `FIELDS`), in order.
+COMPILED_FIELDS = ("phi", "alpha", "a", "ap", "W", "cl", "cd", "cm", "Np", "Tp", "Mp")
+
+
+class Compiled:
+    """CCBlade's equations compiled, in the FMU's shared library (`flexblade_bem_*`, src/aero/), called
+    through ctypes with their arrays allocated once per shape:
+    - `solve`: `Rotor.solve` for given inflows, the same algorithm station by station (the same roots,
+      loads within round-off: `tests/test_aero.py`);
+    - `station_loads`: the turbine master's aerodynamics from the FMU's station outputs (inflow from the
+      stations' motion, BEM, lumped point loads in the stations' blade frames), and `power`, what those
+      loads do at the stations' motion.
+    A turbine step's three blades take about 20 µs here; the vectorized numpy solve took 500-600 µs,
+    the cost of its numpy calls rather than of its arithmetic. `library`: the path of the FMU's shared
+    library (`binaries/linux64/<modelIdentifier>.so` of an extracted FMU)."""
+
+    def __init__(self, rotor, library):
+        import ctypes
+        self._c = ctypes
+        self.rotor = rotor
+        lib = ctypes.CDLL(str(library))
+        dp, sz, d = ctypes.c_void_p, ctypes.c_size_t, ctypes.c_double
+        lib.flexblade_bem_rotor_new.restype = dp
+        lib.flexblade_bem_rotor_new.argtypes = [sz, dp, dp, dp, dp, d, d, d, d, sz, d, d, dp, dp, sz]
+        lib.flexblade_bem_solve.restype = ctypes.c_int32
+        lib.flexblade_bem_solve.argtypes = [dp, sz, dp, dp, dp, dp, dp, dp, dp, sz]
+        lib.flexblade_bem_station_loads.restype = ctypes.c_int32
+        lib.flexblade_bem_station_loads.argtypes = [dp, sz, dp, dp, dp, dp, dp, dp, dp, dp, dp, sz]
+        lib.flexblade_bem_power.restype = ctypes.c_int32
+        lib.flexblade_bem_power.argtypes = [sz, sz, dp, dp, dp, d, dp, dp, sz]
+        lib.flexblade_bem_rotor_free.restype = None
+        lib.flexblade_bem_rotor_free.argtypes = [dp]
+        self._lib = lib
+        self._err = ctypes.create_string_buffer(512)
+        self._calls = ctypes.c_size_t(0)
+        n = len(rotor.r)
+        r, chord, twist = (np.ascontiguousarray(rotor.r), np.ascontiguousarray(rotor.chord),
+                           np.ascontiguousarray(rotor.twist))
+        ac = np.ascontiguousarray(rotor.ac_offset, dtype=float).reshape(n, 2)
+        table = np.ascontiguousarray(rotor._rows)
+        self._handle = lib.flexblade_bem_rotor_new(n, r.ctypes.data, chord.ctypes.data, twist.ctypes.data, ac.ctypes.data,
+                                                   rotor.Rhub, rotor.Rtip, float(rotor.B), rotor.rho, rotor._grid_len,
+                                                   rotor._grid0, TABLE_STEP, table.ctypes.data, self._err, len(self._err))
+        if not self._handle:
+            raise InputError(self._err.value.decode())
+        self._shape = self._blades = None
+        self.calls = 0
+        self._power = np.zeros(3)
+
+    def _check(self, status):
+        if status != 0:
+            raise InputError(self._err.value.decode())
+
+    def _buffers(self, shape):
+        """Input and output arrays for inflows of `shape`, kept while the shape stays."""
+        if self._shape != shape:
+            n = int(np.prod(shape))
+            self._in = np.zeros((4, n))
+            self._out = np.zeros((len(COMPILED_FIELDS), n))
+            self._ptr = [self._in[k].ctypes.data for k in range(4)] + [self._out.ctypes.data]
+            self._views = {k: self._out[i].reshape(shape) for i, k in enumerate(COMPILED_FIELDS)}
+            self._shape = shape
+        return self._in, self._ptr
+
+    def solve(self, Vx, Vy, pitch=0.0, twist=None, phi0=None):
+        """As `Rotor.solve` (same arguments, same dict); the arrays returned are overwritten by the next
+        call (copy them to keep them). Raises InputError on a non-finite inflow, naming the station."""
+        Vx, Vy = np.broadcast_arrays(np.asarray(Vx, dtype=float), np.asarray(Vy, dtype=float))
+        if Vx.shape[-1:] != (len(self.rotor.r),):
+            raise ValueError(f"inflow of shape {Vx.shape}: the last axis must be the {len(self.rotor.r)} stations")
+        buf, ptr = self._buffers(Vx.shape)
+        buf[0], buf[1] = Vx.ravel(), Vy.ravel()
+        buf[2] = np.broadcast_to((self.rotor.twist if twist is None else twist) + pitch, Vx.shape).ravel()
+        guess = None
+        if phi0 is not None:
+            buf[3] = np.broadcast_to(phi0, Vx.shape).ravel()
+            guess = ptr[3]
+        self._check(self._lib.flexblade_bem_solve(self._handle, buf.shape[1], ptr[0], ptr[1], ptr[2], guess, ptr[4],
+                                                  self._c.byref(self._calls), self._err, len(self._err)))
+        self.calls = self._calls.value
+        return self._views
+
+    def motion_buffer(self, blades):
+        """The array (blades, n, 18) that `station_loads` and `power` read the stations' motion from
+        (the FMU's `station[i].*` outputs in their order: x, v, dcm, ω); fill it in place."""
+        if self._blades != blades:
+            n = len(self.rotor.r)
+            self._motion = np.zeros((blades, n, 18))
+            self._guess = np.zeros((blades, n))
+            self._air = np.zeros(9)
+            self._loads = np.zeros((2, blades, 2, n, 3))
+            self._inflow = np.zeros((3, blades, n))
+            self._bem = np.zeros((len(COMPILED_FIELDS), blades, n))
+            self._axis = np.zeros(3)
+            self._sptr = [a.ctypes.data for a in (self._motion, self._air, self._guess, self._loads[0], self._loads[1],
+                                                  self._inflow, self._bem, self._axis, self._power)]
+            self._blades = blades
+        return self._motion
+
+    def station_loads(self, u_hub, shear, hub_height, axis, omega=0.0, rigid_motion=False, ac_transfer=True,
+                      phi0=None):
+        """The point loads of every station from the motion in `motion_buffer` (src/aero/stations.rs):
+        the free wind u_hub (m/s along +x̄1 at hub height, power-law shear about it) minus each
+        station's velocity (or, with `rigid_motion`, its velocity in rigid rotation at `omega` about
+        the shaft axis `axis` through (0, 0, hub_height)), resolved normal to the rotor plane and in it
+        about the station's deformed axis, its chord direction giving the elastic twist; CCBlade's
+        equations from the guesses `phi0` (or none); force and pitching moment (plus, with
+        `ac_transfer`, the moment of the force at the aerodynamic centre) lumped as `Rotor.lump` lumps
+        them. Returns (loads_blade, loads_fixed, inflow, bem): (blades, 2, n, 3) forces and moments in
+        blade-frame and fixed-frame components, (3, blades, n) rows Vx, Vy and elastic twist, and a dict
+        of the BEM rows as `solve` returns them; all overwritten by the next call."""
+        p = self._sptr
+        self._air[:] = (u_hub, shear, hub_height, axis[0], axis[1], axis[2], omega, float(rigid_motion), float(ac_transfer))
+        guess = None
+        if phi0 is not None:
+            self._guess[:] = phi0
+            guess = p[2]
+        self._check(self._lib.flexblade_bem_station_loads(self._handle, self._guess.size, p[0], p[1], guess, p[3], p[4], p[5],
+                                                          p[6], self._c.byref(self._calls), self._err, len(self._err)))
+        self.calls = self._calls.value
+        return self._loads[0], self._loads[1], self._inflow, dict(zip(COMPILED_FIELDS, self._bem))
+
+    def power(self, loads_blade, axis, hub_height):
+        """What blade-frame loads (laid out as `station_loads` returns them) do at the motion in
+        `motion_buffer`: (Σ F·v + M·ω in W, the force along `axis` in N, its moment about the axis
+        through (0, 0, hub_height) in N m)."""
+        loads = np.ascontiguousarray(loads_blade, dtype=float)
+        self._axis[:] = axis
+        p = self._sptr
+        self._check(self._lib.flexblade_bem_power(self._guess.size, len(self.rotor.r), p[0], loads.ctypes.data, p[7],
+                                                  hub_height, p[8], self._err, len(self._err)))
+        return float(self._power[0]), float(self._power[1]), float(self._power[2])
+
+    def close(self):
+        if self._handle:
+            self._lib.flexblade_bem_rotor_free(self._handle)
+            self._handle = None
+
+    def __del__(self):
+        self.close()

@@ -15,7 +15,9 @@ Every communication step h, in this order:
      the station's own frame (its axis gives the cone of the deflected blade, its chord reference
      direction the pitch and the elastic twist), through CCBlade's equations; force and pitching
      moment per unit length lumped into point loads (`aero.Rotor.lump`) and sent in the station's
-     blade frame (`station_load_frame` = 1), held over the step;
+     blade frame (`station_load_frame` = 1), held over the step. This runs compiled, in the FMU's own
+     shared library (`aero.Compiled.station_loads`, src/aero/; checked against `aero.Rotor.solve`,
+     which is checked against CCBlade);
   2. the controller (once a step, it cannot be rolled back): generator and rotor speed, pitch,
      hub-height wind in; generator torque and collective pitch out (ROSCO's pitch is positive to
      feather; the FMU's `pitch` is the opposite rotation about the blade axis, so FMU pitch = −ROSCO
@@ -72,22 +74,6 @@ class TurbineError(RuntimeError):
     """A run that cannot go on: the message names the time and the cause."""
 
 
-def station_motion(reads):
-    """The stations' positions, velocities, orientations R (= dcmᵀ) and angular velocities of the
-    three blades' reads, (3, n, 3), (3, n, 3), (3, n, 3, 3), (3, n, 3), from one stacked array."""
-    st = np.stack([r["stations"] for r in reads])
-    b, n = st.shape[:2]
-    return st[..., 0:3], st[..., 3:6], st[..., 6:15].reshape(b, n, 3, 3).transpose(0, 1, 3, 2), st[..., 15:18]
-
-
-def cross(a, b):
-    """a × b over the last axis (length 3), as np.cross gives it; np.cross's axis handling cost 40 µs a
-    call on the stations' arrays, six calls a step."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
-
-
 def rot(axis, angle):
     """The rotation by `angle` about x̄1, x̄2 or x̄3 (axis 0, 1, 2)."""
     c, s = math.cos(angle), math.sin(angle)
@@ -113,10 +99,9 @@ class Wind:
             self.t, self.u = np.array([0.0]), np.array([float(speed)])
 
     def hub(self, t):
+        """The wind at hub height at time t (m/s); at a height z it is that times (max(z, 1 mm) / hub
+        height)^shear (`aero.Compiled.station_loads`)."""
         return float(np.interp(t, self.t, self.u))
-
-    def at(self, t, height):
-        return self.hub(t) * (np.maximum(height, 1e-3) / HUB_HEIGHT) ** self.shear
 
 
 class Blade(rotor.Blade):
@@ -140,9 +125,6 @@ class Blade(rotor.Blade):
         head["w"] = st[:, 15:18]
         head["stations"] = st
         return head
-
-    def set_loads(self, f_blade, m_blade):
-        self.loads.set(np.concatenate([f_blade.ravel(), m_blade.ravel()]))
 
 
 def write_stiff_blade(src_folder, dst_folder, factor=1e4):
@@ -215,6 +197,9 @@ class Turbine:
         md = read_model_description(fmu, validate=False)
         self.unzipdir = tempfile.mkdtemp(prefix="turbine-fmu-")
         extract(fmu, unzipdir=self.unzipdir)
+        # The BEM of the time loop: `aero.Rotor.solve` compiled, from the FMU's own shared library.
+        self.bem = aero.Compiled(self.rotor, pathlib.Path(self.unzipdir) / "binaries" / "linux64" /
+                                 f"{md.coSimulation.modelIdentifier}.so")
         radii = self.rotor.r - HUB_RADIUS
         blade_file = "nrel5mw"
         if rigid:
@@ -241,43 +226,31 @@ class Turbine:
     def close(self):
         for b in self.blades:
             b.free()
+        self.bem.close()
         if self.controller:
             self.controller.close()
         shutil.rmtree(self.unzipdir, ignore_errors=True)
 
     def aerodynamics(self, t):
-        """Point loads (blade-frame components) of every station from its motion now, and the
-        fixed-frame loads, for the power and thrust: (F_blade, M_blade, F_fixed, M_fixed), each
-        (3 blades, n, 3)."""
-        x, v, R, _ = station_motion(self.reads)
-        if not self.motion_in_inflow:
-            hub = np.array([0.0, 0.0, HUB_HEIGHT])
-            v = cross(self.omega * self.axis, x - hub)
-        a = R[..., :, 2]
-        c = R[..., :, 1]
-        xb = self.axis - np.sum(self.axis * a, axis=-1, keepdims=True) * a
-        xb /= np.linalg.norm(xb, axis=-1, keepdims=True)
-        yb = cross(a, xb)
-        W = -v
-        W[..., 0] += self.wind.at(t, x[..., 2])
-        Vx, Vy = np.sum(W * xb, axis=-1), np.sum(W * yb, axis=-1)
-        theta = np.arctan2(np.sum(c * xb, axis=-1), np.sum(c * yb, axis=-1))
+        """Point loads of every station from its motion now (`aero.Compiled.station_loads`: the free wind
+        at the station's height minus its velocity, resolved about its deformed axis, its chord
+        direction giving the elastic twist; CCBlade's equations; the loads lumped and, with
+        `ac_transfer`, the force's moment about the station added), in blade-frame and fixed-frame
+        components: (F_blade, M_blade, F_fixed, M_fixed), each (3 blades, n, 3), views that the next
+        call overwrites. Keeps (Vx, Vy, elastic twist) in `last_inflow`."""
+        motion = self.bem.motion_buffer(len(self.blades))
+        for k, r in enumerate(self.reads):
+            motion[k] = r["stations"]
         # The inflow angles extrapolated from the last two steps: the inner stations' angles swing by up
         # to 2e-3 rad a step once a revolution (tilt, gravity), the extrapolation's error is 5e-5 rad.
         guess = self.phi if self.phi_prev is None else 2.0 * self.phi - self.phi_prev
-        loads = self.rotor.solve(Vx, Vy, 0.0, twist=self.rotor.twist + theta, phi0=guess)
-        self.phi_prev, self.phi = self.phi, loads["phi"]
-        Np, Tp, Mp = (self.rotor.lump(loads[k]) for k in ("Np", "Tp", "Mp"))
-        F = Np[..., None] * xb - Tp[..., None] * yb
-        # The pitching moment is about the aerodynamic centre; the force acts there too, so its moment
-        # about the station on the pitch axis is added: d × F, d the offset in the station's (pitched)
-        # frame, BlCrvAC along its x1 (downwind at zero pitch), BlSwpAC along its x2 (against the rotation).
-        d = self.rotor.ac_offset[:, :1] * R[..., :, 0] + self.rotor.ac_offset[:, 1:] * R[..., :, 1]
-        M = Mp[..., None] * a + (cross(d, F) if self.ac_transfer else 0.0)
-        Fb = np.einsum("bsji,bsj->bsi", R, F)
-        Mb = np.einsum("bsji,bsj->bsi", R, M)
-        self.last_inflow = (Vx, Vy, theta)
-        return Fb, Mb, F, M
+        lb, lf, inflow, loads = self.bem.station_loads(self.wind.hub(t), self.wind.shear, HUB_HEIGHT, self.axis, self.omega,
+                                                       rigid_motion=not self.motion_in_inflow,
+                                                       ac_transfer=self.ac_transfer, phi0=guess)
+        self.phi_prev, self.phi = self.phi, loads["phi"].copy()
+        self.last_inflow = tuple(inflow)
+        self.loads_blade = lb
+        return lb[:, 0], lb[:, 1], lf[:, 0], lf[:, 1]
 
     def hub_torque(self, r):
         """The blade's torque on the hub about the shaft axis a = H ē1 (H = R_x2(tilt)): a·(M + d × F)
@@ -302,9 +275,9 @@ class Turbine:
     def step(self):
         """One communication step; returns the row of outputs at its end."""
         t, h = self.t, self.dt
-        Fb, Mb, F, M = self.aerodynamics(t)
-        for b, fb, mb in zip(self.blades, Fb, Mb):
-            b.set_loads(fb, mb)
+        self.aerodynamics(t)
+        for b, loads in zip(self.blades, self.loads_blade):
+            b.loads.set(loads.ravel())
         if self.controller:
             self.gen_torque, cmd = self.controller.step(t, GEAR * self.omega, self.omega, self.pitch, self.gen_torque,
                                                         self.wind.hub(t), GEN_EFF)
@@ -325,16 +298,16 @@ class Turbine:
                 raise TurbineError(f"t = {t + h:g} s: {e}") from e
             self.reads = reads
         self.t, self.omega, self.acc = t + h, self.omega + h * acc, acc
-        # Power and thrust of the loads held over the step, at its end.
-        xn, v, Rn, w = station_motion(self.reads)
-        Fn, Mn = np.einsum("bsij,bsj->bsi", Rn, Fb), np.einsum("bsij,bsj->bsi", Rn, Mb)
+        # Power and thrust of the loads held over the step, at its end; the torque is the station forces'
+        # moment about the shaft axis (CCBlade's Q; the pitching moments left out).
+        motion = self.bem.motion_buffer(len(self.blades))
+        for k, r in enumerate(self.reads):
+            motion[k] = r["stations"]
+        power, thrust, torque = self.bem.power(self.loads_blade, self.axis, HUB_HEIGHT)
         row = {"time": self.t, "wind": self.wind.hub(self.t), "rotor_speed": self.omega,
                "azimuth": self.reads[0]["rotor.azimuth"], "pitch": self.pitch, "gen_torque": self.gen_torque,
                "gen_power": GEN_EFF * self.gen_torque * GEAR * self.omega,
-               "aero_power": float(np.sum(Fn * v) + np.sum(Mn * w)), "thrust": float(np.sum(Fn @ self.axis)),
-               # The station forces' moment about the shaft axis (CCBlade's Q; the pitching moments left out).
-               "aero_torque": float(np.sum(cross(xn - np.array([0.0, 0.0, HUB_HEIGHT]), Fn) @ self.axis)),
-               "iterations": iterations}
+               "aero_power": power, "thrust": thrust, "aero_torque": torque, "iterations": iterations}
         # The undeformed coned tip in the hub frame (Hᵀ, H = R_x2(tilt)): H R_x1(ψ) (X, 0, Z) with
         # X = ρ sin β, Z = ρ cos β, ρ = h + L; out of plane is along ē1, in plane along
         # ē1 × R_x1(ψ)(X, 0, Z) / Z = (0, −cos ψ, −sin ψ).

@@ -45,7 +45,7 @@ def run(t_end, dt):
     for b in tur.blades:
         for name in ("doStep", "getReal", "getFMUstate", "setFMUstate", "freeFMUstate", "setReal"):
             setattr(b.fmu, name, timed(spent, "FMU", getattr(b.fmu, name)))
-        for access in (b.reader, b.loads, b.pitch_in, b.speed_in):
+        for access in (b.reader, b.stations, b.loads, b.pitch_in, b.speed_in):
             access.get, access.set = timed(spent, "FMU", access.get), timed(spent, "FMU", access.set)
     rows = []
     start = time.perf_counter()

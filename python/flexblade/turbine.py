@@ -105,26 +105,34 @@ class Wind:
 
 
 class Blade(rotor.Blade):
-    """One FMU instance reading its root loads, tip and every station's motion each step."""
+    """One FMU instance reading its root loads and tip (`read_head`, every trial of the hub iteration)
+    and every station's motion (`read`, at the accepted trial only: 342 of its 356 outputs)."""
 
     def __init__(self, md, unzipdir, name, params, n_stations):
-        super().__init__(md, unzipdir, name, params,
-                         BLADE_READS + [f"station[{i + 1}].{q}" for i in range(n_stations) for q in STATION])
+        super().__init__(md, unzipdir, name, params, BLADE_READS)
         self.n = n_stations
+        self.stations = RealAccess(self.fmu, [self.vars[f"station[{i + 1}].{q}"].valueReference
+                                              for i in range(n_stations) for q in STATION])
         self.loads = RealAccess(self.fmu, [self.vars[f"{w}[{i + 1}].x{c}"].valueReference for w in ("F_station", "M_station")
                                            for i in range(n_stations) for c in (1, 2, 3)])
         self.pitch_in = RealAccess(self.fmu, [self.vars["pitch"].valueReference])
         self.speed_in = RealAccess(self.fmu, [self.vars["rotor_speed_in"].valueReference])
 
-    def read(self):
-        v = self.reader.get()
-        head = dict(zip(BLADE_READS, v[:len(BLADE_READS)]))
-        st = v[len(BLADE_READS):].reshape(self.n, len(STATION))
-        head["x"], head["v"] = st[:, 0:3], st[:, 3:6]
-        head["R"] = st[:, 6:15].reshape(self.n, 3, 3).transpose(0, 2, 1)  # R = dcmᵀ
-        head["w"] = st[:, 15:18]
+    def read_head(self):
+        """The BLADE_READS outputs by name, as floats."""
+        return dict(zip(BLADE_READS, self.reader.get().tolist()))
+
+    def add_stations(self, head):
+        """Adds the stations' motion now to a `read_head` dict: "stations" (n, 18) in the FMU's order,
+        and its views "x", "v", "R" (= dcmᵀ), "w"; returns the dict."""
+        st = self.stations.get().reshape(self.n, len(STATION))
         head["stations"] = st
+        head["x"], head["v"], head["w"] = st[:, 0:3], st[:, 3:6], st[:, 15:18]
+        head["R"] = st[:, 6:15].reshape(self.n, 3, 3).transpose(0, 2, 1)
         return head
+
+    def read(self):
+        return self.add_stations(self.read_head())
 
 
 def write_stiff_blade(src_folder, dst_folder, factor=1e4):
@@ -265,7 +273,7 @@ class Turbine:
         for b in self.blades:
             b.speed_in.set([self.omega + self.dt * acc])
             b.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=self.dt)
-        return [b.read() for b in self.blades]
+        return [b.read_head() for b in self.blades]
 
     def _update(self, reads, acc):
         inertia = [r["blade.inertia_x1"] for r in reads]
@@ -287,7 +295,7 @@ class Turbine:
         iterations = 1
         if self.fixed_speed is not None:
             acc = 0.0
-            self.reads = self._take(0.0)
+            reads = self._take(0.0)
         else:
             try:
                 acc, reads, iterations = rotor.iterate_hub([b.fmu for b in self.blades], self._take, self._update,
@@ -296,7 +304,8 @@ class Turbine:
                                                            memo=self.hub_memo)
             except RuntimeError as e:
                 raise TurbineError(f"t = {t + h:g} s: {e}") from e
-            self.reads = reads
+        # The accepted trial is the blades' state now: its stations' motion.
+        self.reads = [b.add_stations(r) for b, r in zip(self.blades, reads)]
         self.t, self.omega, self.acc = t + h, self.omega + h * acc, acc
         # Power and thrust of the loads held over the step, at its end; the torque is the station forces'
         # moment about the shaft axis (CCBlade's Q; the pitching moments left out).
@@ -313,8 +322,11 @@ class Turbine:
         # ē1 × R_x1(ψ)(X, 0, Z) / Z = (0, −cos ψ, −sin ψ).
         rho = HUB_RADIUS + self.length
         X, Z = rho * math.sin(PRECONE), rho * math.cos(PRECONE)
+        ct, st = math.cos(self.tilt), math.sin(self.tilt)
         for k, r in enumerate(self.reads):
-            e = self.hub_r.T @ np.array([r["tip.x1"], r["tip.x2"], r["tip.x3"] - HUB_HEIGHT])
+            # e = Hᵀ (tip − hub), H = R_x2(tilt), in plain floats.
+            x1, x2, x3 = r["tip.x1"], r["tip.x2"], r["tip.x3"] - HUB_HEIGHT
+            e = (ct * x1 - st * x3, x2, st * x1 + ct * x3)
             sp, cp = math.sin(r["rotor.azimuth"]), math.cos(r["rotor.azimuth"])
             d1, d2, d3 = e[0] - X, e[1] + sp * Z, e[2] - cp * Z
             row[f"tip_oop_{k + 1}"] = float(d1)

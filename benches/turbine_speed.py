@@ -1,16 +1,16 @@
-"""Speed of the turbine co-simulation (`flexblade.turbine`): 60 s at 11.4 m/s (flexible blades, ROSCO in
+"""Speed of the turbine co-simulation (`flexblade.turbine`): 600 s at 11.4 m/s (flexible blades, ROSCO in
 the loop, communication step 0.02 s) on one core, the wall time split between the FMU steps (doStep,
-getReal, FMU-state save and restore of the hub iteration), the aerodynamics (`flexblade.aero`), the
-controller and the rest of the master; and the same 60 s with the communication step halved, for the
-mean power and tip deflection it changes.
+getReal, FMU-state save and restore of the hub iteration), the aerodynamics (`flexblade.aero.Compiled`:
+the BEM compiled in the FMU's library), the controller and the rest of the master; and the same run
+with the communication step halved, for the mean power and tip deflection it changes.
 
 CCBlade in the loop, beside it: `wisdem.ccblade` takes the deflected geometry as constructor arguments
 (precurve, presweep, twist) and its compiled binding truncates a per-station Uinf to its first element,
 so in the loop every blade would need a CCBlade built from the stations' motion and a
 `distributedAeroLoads` call every step. Their cost is timed on the run's own last state (the three
-blades' deflection, twist and azimuth) and put in place of the vectorized aerodynamics' share.
+blades' deflection, twist and azimuth) and put in place of the compiled aerodynamics' share.
 
-    .venv/bin/python benches/turbine_speed.py [--t-end 60]
+    .venv/bin/python benches/turbine_speed.py [--t-end 600]
 """
 
 import argparse
@@ -77,7 +77,7 @@ def ccblade_seconds_per_step(tur, repeats=20):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--t-end", type=float, default=60.0)
+    ap.add_argument("--t-end", type=float, default=600.0)
     a = ap.parse_args()
     results = {}
     for dt in (0.02, 0.01):

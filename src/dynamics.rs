@@ -431,6 +431,14 @@ pub struct System {
     pub load_point: PointLoad,
     /// The load stations (`load_stations`), inner to outer.
     pub stations: Vec<PointLoad>,
+    /// The stations of each reduced body stacked into one observer matrix (`station_block`), and for
+    /// each station its block and place there (None: a full FE body's station, read through its own
+    /// observer).
+    station_blocks: Vec<crate::station_block::StationBlock>,
+    block_of: Vec<Option<(usize, usize)>>,
+    /// Work storage of the blocks' products (2 × the largest block's rows; every entry read is written
+    /// first): a zeroed stack array each call showed in the plain scene's count, which has no block.
+    block_work: std::cell::RefCell<Vec<f64>>,
     pub pulse: Option<SceneLoad>,
     mats: Vec<BodyMatrices>,
     /// Boxed: `residual` takes it out and puts it back, a pointer moved rather than the struct copied.
@@ -517,7 +525,21 @@ impl System {
         let damped = model.bodies.iter().map(|b| b.c0.max_abs() > 0.0).collect();
         let hub_columns = if settings.hub_inertia > 0.0 { root_rotation_columns(&model) } else { Vec::new() };
         let station_cols = stations.iter().map(|st| StationColumns::new(&st.observer)).collect();
-        let mut sys = System { model, settings, load_point, stations, pulse, mats, kkt: None, kkt_aux: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
+        let mut station_blocks = Vec::new();
+        let mut block_of = vec![None; stations.len()];
+        for (k, b) in model.bodies.iter().enumerate().filter(|(_, b)| b.basis.is_some()) {
+            let on: Vec<usize> = (0..stations.len()).filter(|&i| stations[i].body == k).collect();
+            if on.is_empty() {
+                continue;
+            }
+            for (place, &i) in on.iter().enumerate() {
+                block_of[i] = Some((station_blocks.len(), place));
+            }
+            let observers: Vec<&Observer> = on.iter().map(|&i| &stations[i].observer).collect();
+            station_blocks.push(crate::station_block::StationBlock::new(k, on, &observers, b.n));
+        }
+        let block_work = std::cell::RefCell::new(vec![0.0; 2 * station_blocks.iter().map(|b| b.ld()).max().unwrap_or(0)]);
+        let mut sys = System { model, settings, load_point, stations, station_blocks, block_of, block_work, pulse, mats, kkt: None, kkt_aux: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
         let order = sys.pattern_order();
         sys.kkt = Some(Box::new(SparseKkt::new(n, &order).expect("the model's K̂ pattern")));
         sys
@@ -589,14 +611,49 @@ impl System {
     /// R exp(φ̃) and angular velocity R (ω + J(φ) φ̇) at a state (`Frame::point_kinematics` and
     /// `point_rotation` without the accelerations): the motion the outputs report and the loads' power
     /// is taken on.
-    pub fn station_kinematics(&self, i: usize, s: &State) -> (Vector3<f64>, Vector3<f64>, nalgebra::Matrix3<f64>, Vector3<f64>) {
+    pub fn station_kinematics(&self, i: usize, s: &State) -> StationMotion {
+        let mut out = None;
+        self.for_each_station_kinematics(s, |j| j == i, |_, kin| out = Some(kin));
+        out.expect("station i")
+    }
+
+    /// `station_kinematics` of the stations i with `want(i)`, handed to `take(i, motion)` in order. A
+    /// reduced body's stations are read through its block (u, φ, u̇ and φ̇ of all of them in one
+    /// product, taken when its first wanted station comes; a block's stations are consecutive, so each
+    /// block is read once), the others through their observers: the same arithmetic whoever asks, so
+    /// that the outputs equal, bit for bit, the motion the step's power took.
+    pub fn for_each_station_kinematics(&self, s: &State, want: impl Fn(usize) -> bool, mut take: impl FnMut(usize, StationMotion)) {
+        let mut work = self.block_work.borrow_mut();
+        let vals = &mut work[..];
+        let mut read = None;
+        for (i, st) in self.stations.iter().enumerate().filter(|(i, _)| want(*i)) {
+            let (y, yd) = (self.model.body_slice(st.body, &s.z), self.model.body_slice(st.body, &s.zd));
+            let kin = match self.block_of[i] {
+                Some((b, k)) => {
+                    let blk = &self.station_blocks[b];
+                    if read != Some(b) {
+                        blk.values2(y, yd, vals);
+                        read = Some(b);
+                    }
+                    let (ld, at) = (blk.ld(), |r: usize| Vector3::new(vals[r], vals[r + 1], vals[r + 2]));
+                    self.station_kinematics_from(i, s, [at(6 * k), at(6 * k + 3), at(ld + 6 * k), at(ld + 6 * k + 3)])
+                }
+                None => {
+                    let o = &st.observer;
+                    self.station_kinematics_from(i, s, [o.displacement(y), o.rotation(y), o.displacement(yd), o.rotation(yd)])
+                }
+            };
+            take(i, kin);
+        }
+    }
+
+    /// `station_kinematics` from the station's u, φ, u̇ and φ̇ as its observer reads them.
+    fn station_kinematics_from(&self, i: usize, s: &State, [u, phi, ud, phid]: [Vector3<f64>; 4]) -> StationMotion {
         let st = &self.stations[i];
         let f = &s.frames[st.body];
-        let (y, yd) = (self.model.body_slice(st.body, &s.z), self.model.body_slice(st.body, &s.zd));
-        let x = Vector3::new(0.0, 0.0, st.s3) + st.observer.displacement(y);
-        let phi = st.observer.rotation(y);
-        let v = f.vc + f.r * (f.omega.cross(&x) + st.observer.displacement(yd));
-        let w = f.r * (f.omega + crate::rotvec::left_jacobian_mul(&phi, &st.observer.rotation(yd)));
+        let x = Vector3::new(0.0, 0.0, st.s3) + u;
+        let v = f.vc + f.r * (f.omega.cross(&x) + ud);
+        let w = f.r * (f.omega + crate::rotvec::left_jacobian_mul(&phi, &phid));
         (f.xc + f.r * x, v, f.r * crate::frame::rodrigues(&phi), w)
     }
 
@@ -677,14 +734,35 @@ impl System {
         let off = self.model.offsets[lp.body];
         let n = self.model.bodies[lp.body].n;
         lp.observer.add_transpose(&[fl[0], fl[1], fl[2], 0.0, 0.0, 0.0], &mut f[off..off + n]);
+        let unloaded = |i: usize| s.station_loads[i].iter().all(|v| *v == 0.0);
         for (i, st) in self.stations.iter().enumerate() {
-            if s.station_loads[i].iter().all(|v| *v == 0.0) {
+            if self.block_of[i].is_some() || unloaded(i) {
                 continue;
             }
             let (phi, fl, ml) = self.station_frame_loads(i, s);
             let off = self.model.offsets[st.body];
             let n = self.model.bodies[st.body].n;
             st.observer.add_transpose(&crate::station::point_force(&phi, &fl, &ml), &mut f[off..off + n]);
+        }
+        let mut work = self.block_work.borrow_mut();
+        for blk in self.station_blocks.iter().filter(|b| !b.stations.iter().all(|&i| unloaded(i))) {
+            // Every station's φ in one product, their forces [f; Jᵀ m] stacked, and Oᵀ of them in one.
+            let (off, n) = (self.model.offsets[blk.body], self.model.bodies[blk.body].n);
+            let (vals, g) = work.split_at_mut(blk.ld());
+            blk.values(&s.z[off..off + n], vals);
+            for (k, &i) in blk.stations.iter().enumerate() {
+                let l = &s.station_loads[i];
+                if unloaded(i) {
+                    g[6 * k..6 * k + 6].fill(0.0);
+                    continue;
+                }
+                let phi = Vector3::new(vals[6 * k + 3], vals[6 * k + 4], vals[6 * k + 5]);
+                let (fl, ml) = crate::station::frame_loads(&s.frames[blk.body].r, &phi, &Vector3::new(l[0], l[1], l[2]), &Vector3::new(l[3], l[4], l[5]), self.settings.station_loads_follow);
+                g[6 * k..6 * k + 6].copy_from_slice(&crate::station::point_force(&phi, &fl, &ml));
+            }
+            // The padding rows past the block's 6 k stay as the last block left them: zero them.
+            g[6 * blk.stations.len()..blk.ld()].fill(0.0);
+            blk.add_transpose(g, &mut f[off..off + n]);
         }
         if inputs.root_torque != 0.0 {
             let m = frames[0].r.transpose() * (crate::frame::rodrigues(&inputs.hub_theta_end) * Vector3::new(inputs.root_torque, 0.0, 0.0));
@@ -724,19 +802,17 @@ impl System {
         let mut p_ext = force.dot(&self.point_velocity(lp.body, &lp.observer, lp.s3, s));
         let mut motion = std::mem::take(&mut s.station_motion);
         motion.clear();
-        for (i, l) in s.station_loads.iter().enumerate() {
-            if l.iter().all(|v| *v == 0.0) {
-                motion.push(None);
-                continue;
-            }
+        motion.resize(s.station_loads.len(), None);
+        let loaded = |i: usize| s.station_loads[i].iter().any(|v| *v != 0.0);
+        self.for_each_station_kinematics(s, loaded, |i, kin| {
+            let l = &s.station_loads[i];
             let (f, m) = (Vector3::new(l[0], l[1], l[2]), Vector3::new(l[3], l[4], l[5]));
-            let kin = self.station_kinematics(i, s);
-            motion.push(Some(kin));
+            motion[i] = Some(kin);
             let (_, v, q, w) = kin;
             // Blade-frame loads turn with the station: R exp(φ̃) F_b.
             let (f, m) = if self.settings.station_loads_follow { (q * f, q * m) } else { (f, m) };
             p_ext += f.dot(&v) + m.dot(&w);
-        }
+        });
         s.station_motion = motion;
         if inputs.root_torque != 0.0 {
             let b = &self.model.bodies[0];

@@ -23,6 +23,7 @@ pub mod profile;
 pub mod rotvec;
 pub mod scene;
 pub mod station;
+pub mod station_block;
 pub mod substructure;
 
 pub use error::SolverError;

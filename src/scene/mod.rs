@@ -741,11 +741,15 @@ impl Scene {
 
     /// The motion of every load station (`StationOutput`).
     pub fn station_outputs(&self) -> Vec<StationOutput> {
-        (0..self.sys.stations.len())
-            .map(|i| {
-                // The step's power took the loaded stations' motion at this state already.
-                let cached = self.state.station_motion.get(i).copied().flatten();
-                let (x, v, q, w) = cached.unwrap_or_else(|| self.sys.station_kinematics(i, &self.state));
+        // The step's power took the loaded stations' motion at this state already; the others are
+        // read now, each reduced body's at once.
+        let cached = |i: usize| self.state.station_motion.get(i).copied().flatten();
+        let mut motion: Vec<_> = (0..self.sys.stations.len()).map(cached).collect();
+        self.sys.for_each_station_kinematics(&self.state, |i| cached(i).is_none(), |i, kin| motion[i] = Some(kin));
+        motion
+            .into_iter()
+            .map(|m| {
+                let (x, v, q, w) = m.expect("every station read");
                 StationOutput { x: x.into(), v: v.into(), dcm: std::array::from_fn(|k| q.column(k).into()), omega: w.into() }
             })
             .collect()

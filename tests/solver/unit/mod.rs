@@ -20,4 +20,5 @@ mod profile;
 mod profile_simd;
 mod rotvec;
 mod station;
+mod station_block;
 mod substructure;

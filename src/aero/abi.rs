@@ -45,6 +45,17 @@ unsafe fn numbers<'a>(p: *const f64, n: usize, what: &str) -> Result<&'a [f64], 
     Ok(unsafe { slice::from_raw_parts(p, n) })
 }
 
+/// Writes one value per station and field as rows: field k of station j at k count + j (count the
+/// stations, dst's length over N).
+fn rows<const N: usize>(dst: &mut [f64], fields: impl Iterator<Item = [f64; N]>) {
+    let count = dst.len() / N;
+    for (j, f) in fields.enumerate() {
+        for (k, v) in f.into_iter().enumerate() {
+            dst[k * count + j] = v;
+        }
+    }
+}
+
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_default()
 }
@@ -130,12 +141,7 @@ pub unsafe extern "C" fn flexblade_bem_solve(
         let mut stations = vec![Station::default(); count];
         let used = rotor.solve(&inflow, phi0, &mut stations)?;
         // SAFETY: out holds FIELDS × count numbers.
-        let out = unsafe { slice::from_raw_parts_mut(out, FIELDS * count) };
-        for (j, s) in stations.iter().enumerate() {
-            for (k, v) in s.fields().into_iter().enumerate() {
-                out[k * count + j] = v;
-            }
-        }
+        rows(unsafe { slice::from_raw_parts_mut(out, FIELDS * count) }, stations.iter().map(Station::fields));
         if !calls.is_null() {
             unsafe { *calls = used };
         }
@@ -218,20 +224,10 @@ pub unsafe extern "C" fn flexblade_bem_station_loads(
         write(loads_blade, &|s| (s.f_blade, s.m_blade));
         write(loads_fixed, &|s| (s.f_fixed, s.m_fixed));
         if !inflow.is_null() {
-            let dst = unsafe { slice::from_raw_parts_mut(inflow, 3 * count) };
-            for (j, s) in out.iter().enumerate() {
-                for k in 0..3 {
-                    dst[k * count + j] = s.inflow[k];
-                }
-            }
+            rows(unsafe { slice::from_raw_parts_mut(inflow, 3 * count) }, out.iter().map(|s| s.inflow));
         }
         if !bem.is_null() {
-            let dst = unsafe { slice::from_raw_parts_mut(bem, FIELDS * count) };
-            for (j, s) in out.iter().enumerate() {
-                for (k, v) in s.bem.fields().into_iter().enumerate() {
-                    dst[k * count + j] = v;
-                }
-            }
+            rows(unsafe { slice::from_raw_parts_mut(bem, FIELDS * count) }, out.iter().map(|s| s.bem.fields()));
         }
         if !calls.is_null() {
             unsafe { *calls = used };

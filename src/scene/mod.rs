@@ -403,6 +403,19 @@ impl Scene {
     /// Every input finite; no force or moment at a station index beyond `load_stations` (it would act
     /// nowhere).
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), SolverError> {
+        /// Σ g(x) over the values in four lanes (a NaN or infinity anywhere, through x · 0, makes the
+        /// sum NaN; through |x|, the sum is zero only if every value is).
+        fn lanes(v: &[f64], g: impl Fn(f64) -> f64) -> f64 {
+            let mut acc = [0.0; 4];
+            let chunks = v.chunks_exact(4);
+            let tail: f64 = chunks.remainder().iter().map(|x| g(*x)).sum();
+            for c in chunks {
+                for k in 0..4 {
+                    acc[k] += g(c[k]);
+                }
+            }
+            (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+        }
         // The values alone, their names looked up only for the one that fails (building the twelve
         // named pairs cost 1 k instructions a step).
         const NAMES: [&str; 12] = ["F_ext.x1", "F_ext.x2", "F_ext.x3", "root_torque", "rotor_speed_in", "pitch", "hub.x1", "hub.x2", "hub.x3", "hub.theta1", "hub.theta2", "hub.theta3"];
@@ -417,6 +430,17 @@ impl Scene {
             }
         }
         let used = self.sys.stations.len();
+        // The 192 station values in one branch-free pass (the loop below, a test and a branch a value,
+        // was 2.4 k instructions a step: 3 % of the default model's step); it runs only to name the
+        // value that fails.
+        let flat = |l: &[[f64; 3]; crate::scene::config::MAX_STATIONS]| -> (f64, f64) {
+            let v = l.as_flattened();
+            (lanes(v, |x| x * 0.0), lanes(&v[3 * used..], f64::abs))
+        };
+        let ((fin_f, tail_f), (fin_m, tail_m)) = (flat(&inputs.f_station), flat(&inputs.m_station));
+        if fin_f == 0.0 && fin_m == 0.0 && tail_f == 0.0 && tail_m == 0.0 {
+            return Ok(());
+        }
         for (what, unit, loads) in [("F_station", "N", &inputs.f_station), ("M_station", "N m", &inputs.m_station)] {
             for (i, f) in loads.iter().enumerate() {
                 for (c, v) in f.iter().enumerate() {

@@ -512,18 +512,20 @@ fn coned_blade_bends_and_rings_as_the_linear_model() {
     }
 }
 
-/// Bad input: a non-finite or unused station moment is an error naming the input, and the state is
-/// left as it was; `precone` out of range is refused when the scene is built.
+/// Bad input: a non-finite or unused station force or moment (down to the last station's smallest
+/// number) is an error naming the input, and the state is left as it was; `precone` out of range is refused when the scene is built.
 #[test]
 fn bad_station_moments_and_precone_are_refused() {
     let mut s = Scene::new(&loaded(0.01, StationLoadFrame::Blade)).unwrap();
     s.advance(0.05, &Inputs::default()).unwrap();
     let before = s.state_vector();
-    for (i, c, v, why) in [(0usize, 2usize, f64::NAN, "not finite"), (1, 0, f64::INFINITY, "not finite"), (2, 1, 5.0, "load_stations gives 2")] {
+    let cases = [(0usize, 2usize, f64::NAN, "not finite"), (1, 0, f64::INFINITY, "not finite"), (2, 1, 5.0, "load_stations gives 2"), (31, 2, -1e-300, "load_stations gives 2")];
+    for (force, (i, c, v, why)) in [false, true].into_iter().flat_map(|f| cases.map(|case| (f, case))) {
         let mut inputs = Inputs::default();
-        inputs.m_station[i][c] = v;
+        let (loads, name) = if force { (&mut inputs.f_station, "F_station") } else { (&mut inputs.m_station, "M_station") };
+        loads[i][c] = v;
         let e = s.advance(0.01, &inputs).unwrap_err().to_string();
-        assert!(e.contains(&format!("M_station[{}].x{}", i + 1, c + 1)) && e.contains(why), "{e}");
+        assert!(e.contains(&format!("{name}[{}].x{}", i + 1, c + 1)) && e.contains(why), "{e}");
         assert_eq!(s.state_vector(), before, "the state changed after a refused step");
     }
     for p in [0.36, -0.5, f64::NAN] {

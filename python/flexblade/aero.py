@@ -595,7 +595,8 @@ class Compiled:
         return float(self._power[0]), float(self._power[1]), float(self._power[2])
 
     def close(self):
-        if self._handle:
+        # (getattr: a constructor that failed before the rotor was built leaves no handle.)
+        if getattr(self, "_handle", None):
             self._lib.flexblade_bem_rotor_free(self._handle)
             self._handle = None
 

@@ -2,6 +2,12 @@
 
 use std::fmt;
 
+/// The message a caught panic carries (its `&str` or `String` payload; empty otherwise), for the C
+/// entry points that turn a panic into an error status (`fmi2::abi`, `aero::abi`).
+pub fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_default()
+}
+
 /// Every way a configuration, a blade table or a time step can fail.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SolverError {

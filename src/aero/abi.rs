@@ -12,6 +12,8 @@ use std::slice;
 
 use nalgebra::Vector3;
 
+use crate::error::panic_message;
+
 use super::Rotor;
 use super::bem::{Inflow, Station};
 use super::stations::{Air, MOTION, StationLoads, power};
@@ -54,10 +56,6 @@ fn rows<const N: usize>(dst: &mut [f64], fields: impl Iterator<Item = [f64; N]>)
             dst[k * count + j] = v;
         }
     }
-}
-
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_default()
 }
 
 /// A rotor of `n` stations (radii `r`, chords `chord`, m; `twist`, rad; `ac`, null or n pairs of the

@@ -8,6 +8,8 @@ use std::ffi::{CStr, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
+use crate::error::panic_message;
+
 use super::instance::{Instance, check_instantiate};
 use super::logging::{Category, Logger};
 use super::state::{MachineState, Saved, mask};
@@ -24,10 +26,6 @@ struct SavedState {
 }
 
 const STATE_MAGIC: u64 = 0x666c_7862_7374_6174; // "flxbstat"
-
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_default()
-}
 
 /// # Safety
 /// `c` is null or a pointer returned by fmi2Instantiate and not yet freed.

@@ -45,8 +45,11 @@ fi
 cat "$venv_log"
 rm -f "$venv_log"
 
-echo "== pytest tests/"
-"$root/.venv/bin/python" -m pytest tests/ -q -p no:cacheprovider "$@"
+# On every core (pytest-xdist), tests handed out as workers free up (`worksteal`: the suite's long tests
+# are few). Each worker is its own process, as the ROSCO controller needs (its state is per process).
+# Serially the suite took 97 s on this 2-core machine; on two workers 56-64 s (21 Dec 2026).
+echo "== pytest tests/ (on every core)"
+"$root/.venv/bin/python" -m pytest tests/ -q -p no:cacheprovider -n auto --dist worksteal "$@"
 rc=$?
 if [ "$rc" -eq 5 ]; then
     echo "run_all: pytest collected no test" >&2

@@ -17,5 +17,5 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps -e "$root/python"
     echo "$want" > "$stamp"
 fi
-"$venv/bin/python" -c "import fmpy, numpy, matplotlib, pytest, dask.distributed, tqdm, fmu_manipulation_toolbox, flexblade.fmi, flexblade.rotor, flexblade.batch, flexblade_batch" 
+"$venv/bin/python" -c "import fmpy, numpy, matplotlib, pytest, xdist, dask.distributed, tqdm, fmu_manipulation_toolbox, flexblade.fmi, flexblade.rotor, flexblade.batch, flexblade_batch" 
 echo "python environment ready: $venv"

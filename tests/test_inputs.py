@@ -16,8 +16,11 @@ LOAD_RADIUS = 29.12
 def rust_static_tip(**args):
     """The Rust model's linear static tip displacement (fixed frame, m) under a point force, computed by
     the solver's `static_tip` example (K u = f with the same FE model, no time integration):
-    `cargo run --release --example static_tip -- key=value ...`, last stdout line `ux uy uz`."""
-    cmd = ["cargo", "run", "--quiet", "--release", "--example", "static_tip", "--"]
+    `cargo run --profile fasttest --example static_tip -- key=value ...`, last stdout line `ux uy uz`.
+    The test build's profile, whose examples `tests/run_all.sh` builds before pytest: in the release
+    profile (thin LTO, one code-generation unit) the first call compiled the example inside pytest,
+    20 s of the suite's 117 s."""
+    cmd = ["cargo", "run", "--quiet", "--profile", "fasttest", "--example", "static_tip", "--"]
     cmd += [f"{k}={v}" for k, v in args.items()]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert p.returncode == 0, f"{' '.join(cmd)} failed:\n{p.stderr[-2000:]}"

@@ -439,6 +439,8 @@ pub struct System {
     /// Work storage of the blocks' products (2 × the largest block's rows; every entry read is written
     /// first): a zeroed stack array each call showed in the plain scene's count, which has no block.
     block_work: std::cell::RefCell<Vec<f64>>,
+    /// The last hub pose formed and the prescribed values it was formed from (`System::hub_pose`).
+    hub_cache: std::cell::Cell<Option<([u64; 9], HubPose)>>,
     pub pulse: Option<SceneLoad>,
     mats: Vec<BodyMatrices>,
     /// Boxed: `residual` takes it out and puts it back, a pointer moved rather than the struct copied.
@@ -539,7 +541,7 @@ impl System {
             station_blocks.push(crate::station_block::StationBlock::new(k, on, &observers, b.n));
         }
         let block_work = std::cell::RefCell::new(vec![0.0; 2 * station_blocks.iter().map(|b| b.ld()).max().unwrap_or(0)]);
-        let mut sys = System { model, settings, load_point, stations, station_blocks, block_of, block_work, pulse, mats, kkt: None, kkt_aux: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
+        let mut sys = System { model, settings, load_point, stations, station_blocks, block_of, block_work, hub_cache: std::cell::Cell::new(None), pulse, mats, kkt: None, kkt_aux: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
         let order = sys.pattern_order();
         sys.kkt = Some(Box::new(SparseKkt::new(n, &order).expect("the model's K̂ pattern")));
         sys
@@ -789,6 +791,22 @@ impl System {
         f.xc + f.r * (Vector3::new(0.0, 0.0, s3) + o.displacement(self.model.body_slice(body, &s.z)))
     }
 
+    /// `State::hub_pose`, formed again only when the prescribed values differ bit for bit from the
+    /// last ones: they hold through a step's Newton iterations and frame updates, which read the pose
+    /// in every residual and joint closure (with precone, pitch and a turned hub three Rodrigues
+    /// rotations a time, 4 % of the turbine blade's step).
+    pub fn hub_pose(&self, s: &State) -> HubPose {
+        let key = [s.psi, s.pitch, s.precone, s.hub_x[0], s.hub_x[1], s.hub_x[2], s.hub_theta[0], s.hub_theta[1], s.hub_theta[2]].map(f64::to_bits);
+        match self.hub_cache.get() {
+            Some((k, pose)) if k == key => pose,
+            _ => {
+                let pose = s.hub_pose();
+                self.hub_cache.set(Some((key, pose)));
+                pose
+            }
+        }
+    }
+
     /// Power of the external loads and of structural damping at a state; keeps the loaded stations'
     /// motion it takes in the state (`State::station_motion`).
     fn powers(&self, s: &mut State, inputs: &StepInputs) -> (f64, f64) {
@@ -818,7 +836,7 @@ impl System {
             let b = &self.model.bodies[0];
             let ma = self.motion(0, &b.node_a, 0.0, s);
             let (_, w, _) = s.frames[0].point_rotation(&ma);
-            p_ext += inputs.root_torque * (s.hub_pose().r * Vector3::x()).dot(&w);
+            p_ext += inputs.root_torque * (self.hub_pose(s).r * Vector3::x()).dot(&w);
         }
         let mut p_damp = 0.0;
         for (k, b) in self.model.bodies.iter().enumerate().filter(|(k, _)| self.damped[*k]) {
@@ -891,7 +909,7 @@ impl System {
         self.add_external(s, inputs, &mut r[..nd]);
         let cs = self.cscale;
         let mut worst: f64 = 0.0;
-        let hub = s.hub_pose();
+        let hub = self.hub_pose(s);
         let mut ends = std::mem::take(&mut self.ends);
         self.model.fill_ends(&s.z, &s.frames, &mut ends);
         let mut end_loads = std::mem::take(&mut self.end_loads);
@@ -942,7 +960,7 @@ impl System {
 
     /// Records Φ at a state, for `close_joints` with `relative`.
     fn record_constraints(&mut self, s: &State) {
-        let hub = s.hub_pose();
+        let hub = self.hub_pose(s);
         self.model.fill_ends(&s.z, &s.frames, &mut self.ends);
         self.phi_before.resize(self.model.n_constraints(), 0.0);
         for i in 0..self.model.n_constraints() {
@@ -1035,7 +1053,7 @@ impl System {
     /// diverged at 17 s that way).
     fn close_joints(&mut self, s: &mut State, tol: f64, relative: bool) -> Result<f64, SolverError> {
         let nd = self.model.n_dof();
-        let hub = s.hub_pose();
+        let hub = self.hub_pose(s);
         self.model.fill_ends(&s.z, &s.frames, &mut self.ends);
         let mut phi: f64 = 0.0;
         self.rhs[..nd].iter_mut().for_each(|v| *v = 0.0);

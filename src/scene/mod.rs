@@ -654,7 +654,7 @@ impl Scene {
     /// The rotor speed of a state: the root triad's angular velocity about the hub's x1, rad/s.
     fn rotor_speed(&self, s: &State) -> f64 {
         let m = self.sys.motion(0, &self.sys.model.bodies[0].node_a, 0.0, s);
-        (s.hub_pose().r * Vector3::x()).dot(&s.frames[0].point_rotation(&m).1)
+        (self.sys.hub_pose(s).r * Vector3::x()).dot(&s.frames[0].point_rotation(&m).1)
     }
 
     /// Root node triad R* = R exp(φ̃_A) of the innermost substructure.
@@ -665,7 +665,7 @@ impl Scene {
 
     fn update_azimuth(&self, s: &mut State) {
         // R_hubᵀ R* R_x3(−pitch) R_x2(−β) is R_x1(ψ) for a rigid root.
-        let pose = s.hub_pose();
+        let pose = self.sys.hub_pose(s);
         let q = pose.r.transpose() * self.root_triad(s) * pose.root_turn();
         let e2 = q.column(1);
         let a = e2[2].atan2(e2[1]);
@@ -701,7 +701,7 @@ impl Scene {
         let d = tip - (root_p + q.column(2) * length);
         let mut force = Vector3::zeros();
         let mut moment = Vector3::zeros();
-        let pose = s.hub_pose();
+        let pose = self.sys.hub_pose(s);
         // The rotor axis: the hub's x1, through the hub centre.
         let axis = pose.r * Vector3::x();
         let mut ends = self.ends.borrow_mut();
@@ -784,7 +784,7 @@ impl Scene {
     pub fn diagnostics(&self) -> Diagnostics {
         let s = &self.state;
         let m = &self.sys.model;
-        let pose = s.hub_pose();
+        let pose = self.sys.hub_pose(s);
         // The rotor axis: the hub's x1, through the hub centre.
         let axis = pose.r * Vector3::x();
         let (mut ke, mut se, mut h1, mut inertia_x1) = (0.0, 0.0, 0.0, 0.0);

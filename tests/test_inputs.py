@@ -69,7 +69,8 @@ def test_prescribed_rotor_speed_is_interpolated_over_the_step(instance):
 def test_real_access_reads_and_sets_what_fmpy_does(instance):
     """`flexblade.fmi.RealAccess` (fmi2GetReal/fmi2SetReal through arrays allocated once, what the
     rotor and turbine masters use) against fmpy's own getReal and setReal: the same values both ways,
-    a value the FMU refuses raises fmpy's FMICallException and leaves the input as it was."""
+    a value the FMU refuses raises fmpy's FMICallException and leaves the input as it was, and with
+    fmpy's call logger set the calls are logged as fmpy's own."""
     from fmpy.fmi1 import FMICallException
     from flexblade.fmi import RealAccess
     inst = instance()
@@ -87,3 +88,8 @@ def test_real_access_reads_and_sets_what_fmpy_does(instance):
     with pytest.raises(FMICallException):
         writer.set([float("nan"), 0.0, 0.0])
     assert inst.fmu.getReal(ins) == [125.0, -3.5, 0.01]
+    # With fmpy's call logger on the FMU, the calls go through fmpy and are logged.
+    calls = []
+    inst.fmu.fmiCallLogger = calls.append
+    assert list(RealAccess(inst.fmu, outs).get()) == inst.fmu.getReal(outs)
+    assert sum("fmi2GetReal" in c for c in calls) == 2, calls

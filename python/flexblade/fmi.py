@@ -46,10 +46,13 @@ def logger_callbacks(logger):
 
 
 class RealAccess:
-    """fmi2GetReal and fmi2SetReal of one fixed list of value references, through the FMU's own
-    function (fmpy's `fmi2GetReal`, which checks the status and raises FMICallException past a
-    warning) with the arrays allocated once. fmpy's `getReal` and `setReal` build both ctypes arrays
-    from Python objects on every call: 177 µs to read the turbine blade's 356 outputs, 10 µs this way."""
+    """fmi2GetReal and fmi2SetReal of one fixed list of value references, with the arrays allocated once,
+    through the library's own functions as fmpy declares them (its argument types), checking the status
+    as fmpy does: FMICallException past a warning. fmpy's `getReal` and `setReal` build both ctypes
+    arrays from Python objects on every call (177 µs to read the turbine blade's 356 outputs, 10 µs
+    this way), and even its plain `fmi2GetReal` wrapper adds 1.7 µs a call (4.1 against 2.3 µs for
+    14 values), some 37 calls in each turbine step. With an `fmiCallLogger` on the FMU, fmpy's
+    wrappers are used, so that the calls are logged."""
 
     def __init__(self, fmu, vrs):
         import numpy as np
@@ -58,13 +61,32 @@ class RealAccess:
         self.vr = (fmi2ValueReference * self.n)(*vrs)
         self.buf = (fmi2Real * self.n)()
         self.view = np.frombuffer(self.buf, dtype=np.float64)
+        # fmpy gave these function objects their argtypes when it loaded the library (ctypes keeps one
+        # object per name on the CDLL).
+        self._raw = fmu.fmiCallLogger is None
+        self._get, self._set = fmu.dll.fmi2GetReal, fmu.dll.fmi2SetReal
 
     def get(self):
         """The values now, a new numpy array."""
-        self.fmu.fmi2GetReal(self.fmu.component, self.vr, self.n, self.buf)
+        if self._raw:
+            status = self._get(self.fmu.component, self.vr, self.n, self.buf)
+            if status > 1:
+                _raise("fmi2GetReal", status)
+        else:
+            self.fmu.fmi2GetReal(self.fmu.component, self.vr, self.n, self.buf)
         return self.view.copy()
 
     def set(self, values):
         """Sets the values (a sequence of n numbers)."""
         self.view[:] = values
-        self.fmu.fmi2SetReal(self.fmu.component, self.vr, self.n, self.buf)
+        if self._raw:
+            status = self._set(self.fmu.component, self.vr, self.n, self.buf)
+            if status > 1:
+                _raise("fmi2SetReal", status)
+        else:
+            self.fmu.fmi2SetReal(self.fmu.component, self.vr, self.n, self.buf)
+
+
+def _raise(function, status):
+    from fmpy.fmi1 import FMICallException
+    raise FMICallException(function=function, status=status)

@@ -5,6 +5,7 @@ the gravity phases, a short closed-loop run at rated, and the failures."""
 
 import csv
 import math
+import pathlib
 import shutil
 import subprocess
 import sys
@@ -275,20 +276,62 @@ def test_aerodynamic_damping_of_the_flap_mode(fmu_path):
     assert z - z0 == pytest.approx(z_qs, rel=0.15), (z, z0, z_qs, w)
 
 
-def _torsional_stiffness():
-    """(η, G J) of the BeamDyn blade deck the FMU ships (K66 of each station's 6 × 6 stiffness matrix)."""
-    path = turbine.ROOT / "resources" / "nrel5mw" / "NRELOffshrBsline5MW_BeamDyn_Blade.dat"
-    lines = path.read_text().splitlines()
+DECK = turbine.ROOT / "resources" / "nrel5mw"
+
+
+def _stiffness(folder=DECK):
+    """(η, K) of a BeamDyn blade deck: each station's η and its 6 × 6 stiffness matrix."""
+    lines = (pathlib.Path(folder) / "NRELOffshrBsline5MW_BeamDyn_Blade.dat").read_text().splitlines()
     k = next(i for i, ln in enumerate(lines) if "Distributed Properties" in ln) + 1
-    eta, gj = [], []
+    eta, stiffness = [], []
     while k < len(lines):
         if len(lines[k].split()) == 1:
             eta.append(float(lines[k]))
-            gj.append(float(lines[k + 6].split()[5]))
+            stiffness.append([[float(v) for v in lines[k + 1 + r].split()] for r in range(6)])
             k += 14
         else:
             k += 1
-    return np.array(eta), np.array(gj)
+    return np.array(eta), np.array(stiffness)
+
+
+def _torsional_stiffness():
+    """(η, G J) of the BeamDyn blade deck the FMU ships (K66 of each station's 6 × 6 stiffness matrix)."""
+    eta, k = _stiffness()
+    return eta, k[:, 5, 5]
+
+
+def test_blades_rigid_in_torsion_keep_the_decks_bending(tmp_path):
+    """`rigid_torsion` (`--rigid-torsion`): the deck written for blades that do not twist has G J 1e4
+    times the deck's at every station and every other entry of the stiffness matrices as it is (the
+    deck's own digits), and `rigid` multiplies the whole matrix."""
+    eta, k = _stiffness()
+    eta_t, k_t = _stiffness(turbine.write_stiff_blade(DECK, tmp_path / "torsion", torsion_only=True).parent)
+    eta_r, k_r = _stiffness(turbine.write_stiff_blade(DECK, tmp_path / "rigid").parent)
+    assert len(eta) == 49 and np.array_equal(eta_t, eta) and np.array_equal(eta_r, eta)
+    assert np.allclose(k_t[:, 5, 5], 1e4 * k[:, 5, 5], rtol=1e-12, atol=0)
+    rest = np.ones((6, 6), bool)
+    rest[5, 5] = False
+    assert np.array_equal(k_t[:, rest], k[:, rest])
+    assert np.allclose(k_r, 1e4 * k, rtol=1e-12, atol=0)
+
+
+def test_closed_loop_at_24_m_s_with_blades_that_do_not_twist(fmu_path):
+    """Issue 20's closed-loop bound for flexible blades (the mean pitch within 1° of the rigid rotor's
+    rated pitch) at 24 m/s, where the deck's blades miss it by their elastic twist (1.19° below,
+    benches/turbine_checks.py; see the test below): blades that bend as the deck's but do not twist,
+    as ElastoDyn's, over the last 5 s of 15 s within 1° (measured 0.010° above 22.024°), at 12.1 rpm
+    within 1 % and 5 MW within 1 %; the deck's own blades settle lower, by more than 0.5° (measured
+    1.19°), the controller answering their twist towards feather with less pitch."""
+    means = {}
+    for kind, kw in (("no twist", {"rigid_torsion": True}), ("deck", {})):
+        _, rows = run(fmu_path, turbine.Wind(24.0), 15.0, **kw)
+        last = rows[-250:]
+        means[kind] = {k: np.mean([r[k] for r in last]) for k in ("pitch", "rotor_speed", "gen_power")}
+        means[kind]["rated"] = rows[0]["pitch"]
+    nt, deck = means["no twist"], means["deck"]
+    assert abs(math.degrees(nt["pitch"] - nt["rated"])) < 1.0, means
+    assert nt["rotor_speed"] == pytest.approx(RATED, rel=1e-2) and nt["gen_power"] == pytest.approx(5e6, rel=1e-2)
+    assert math.degrees(nt["pitch"] - deck["pitch"]) > 0.5, means
 
 
 def test_elastic_twist_at_24_m_s_is_the_quasi_static_torsion(fmu_path):

@@ -4,6 +4,7 @@ controller (`flexblade.control`), on a rigid hub and drivetrain that this master
 
     python -m flexblade.turbine --wind 11.4 --t-end 180 --out DIR [--shear 0.2] [--wind-file F.csv]
                                 [--fixed-speed RPM --fixed-pitch DEG] [--no-gravity] [--dt 0.02]
+                                [--rigid | --rigid-torsion]
     python -m flexblade.turbine --power-curve 4:25:1 --out DIR [--t-end 180 --window 60]
 
 Conventions (those of the FMU's coupling interface): x̄1 the shaft axis before tilt, pointing
@@ -135,10 +136,12 @@ class Blade(rotor.Blade):
         return self.add_stations(self.read_head())
 
 
-def write_stiff_blade(src_folder, dst_folder, factor=1e4):
+def write_stiff_blade(src_folder, dst_folder, factor=1e4, torsion_only=False):
     """Copies the NREL 5-MW BeamDyn deck (primary and blade file) from `src_folder` into `dst_folder`
     with every station's 6x6 stiffness matrix multiplied by `factor` (the "rigid" blades of the
-    checks); returns the primary file's path."""
+    checks), or with `torsion_only` its torsion row and column (BeamDyn's sixth) by √factor, so that
+    G J is `factor` times the deck's and bending, extension and shear are as they are (blades that do
+    not twist, as ElastoDyn's); returns the primary file's path."""
     src, dst = pathlib.Path(src_folder), pathlib.Path(dst_folder)
     dst.mkdir(parents=True, exist_ok=True)
     primary = "NRELOffshrBsline5MW_BeamDyn.dat"
@@ -151,7 +154,13 @@ def write_stiff_blade(src_folder, dst_folder, factor=1e4):
         if len(fields) == 1:
             stiffness_rows = 6  # a station's eta: its stiffness matrix follows, then its mass matrix
         elif len(fields) == 6 and stiffness_rows > 0:
-            ln = "   " + "  ".join(f"{float(v) * factor:.6E}" for v in fields)
+            row = 6 - stiffness_rows
+            if torsion_only:
+                g = math.sqrt(factor)
+                scale = [g * (g if row == 5 else 1.0) if j == 5 else (g if row == 5 else 1.0) for j in range(6)]
+            else:
+                scale = [factor] * 6
+            ln = "   " + "  ".join(f"{float(v) * c:.6E}" for v, c in zip(fields, scale))
             stiffness_rows -= 1
         out.append(ln)
     (dst / "NRELOffshrBsline5MW_BeamDyn_Blade.dat").write_text("\n".join(out) + "\n")
@@ -183,7 +192,8 @@ class Turbine:
     """A configured run; `run()` steps it to `t_end`, writing rows through `on_row`."""
 
     def __init__(self, fmu, wind, t_end, dt=0.02, fixed_speed=None, fixed_pitch=None, gravity=True, tilt=True,
-                 motion_in_inflow=True, rigid=False, ac_transfer=True, folder=None, extra=None, examples=None):
+                 motion_in_inflow=True, rigid=False, rigid_torsion=False, ac_transfer=True, folder=None, extra=None,
+                 examples=None):
         lib, ex = control.rosco_paths()
         self.examples = pathlib.Path(examples or ex)
         self.rotor = aero.Rotor.nrel5mw(self.examples, hub_radius=HUB_RADIUS)
@@ -210,8 +220,9 @@ class Turbine:
                                  f"{md.coSimulation.modelIdentifier}.so")
         radii = self.rotor.r - HUB_RADIUS
         blade_file = "nrel5mw"
-        if rigid:
-            blade_file = str(write_stiff_blade(pathlib.Path(self.unzipdir) / "resources" / "nrel5mw", self.folder / "stiff_blade"))
+        if rigid or rigid_torsion:
+            blade_file = str(write_stiff_blade(pathlib.Path(self.unzipdir) / "resources" / "nrel5mw", self.folder / "stiff_blade",
+                                               torsion_only=not rigid))
         self.hub_r = rot(1, self.tilt)
         self.axis = self.hub_r @ np.array([1.0, 0.0, 0.0])
         self.blades = []
@@ -416,6 +427,8 @@ def main(argv=None):
     ap.add_argument("--fixed-pitch", type=float, default=0.0, help="pitch, deg, ROSCO's sense (with --fixed-speed)")
     ap.add_argument("--no-gravity", action="store_true")
     ap.add_argument("--rigid", action="store_true", help="blades 1e4 times stiffer (the checks' rigid rotor)")
+    ap.add_argument("--rigid-torsion", action="store_true",
+                    help="blades 1e4 times stiffer in torsion only: they bend but do not twist, as ElastoDyn's")
     ap.add_argument("--set", nargs="*", default=[], metavar="name=value", help="more FMU parameters of every blade")
     ap.add_argument("--power-curve", metavar="START:STOP:STEP",
                     help="one closed-loop run per wind speed (m/s, STOP included) in parallel, resumable: "
@@ -427,7 +440,7 @@ def main(argv=None):
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     wind = Wind(a.wind, a.shear, a.wind_file)
-    kw = {"dt": a.dt, "gravity": not a.no_gravity, "rigid": a.rigid, "progress": sys.stderr.isatty()}
+    kw = {"dt": a.dt, "gravity": not a.no_gravity, "rigid": a.rigid, "rigid_torsion": a.rigid_torsion, "progress": sys.stderr.isatty()}
     extra = {}
     for item in a.set:
         name, _, value = item.partition("=")

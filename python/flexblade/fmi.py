@@ -68,25 +68,19 @@ class RealAccess:
 
     def get(self):
         """The values now, a new numpy array."""
-        if self._raw:
-            status = self._get(self.fmu.component, self.vr, self.n, self.buf)
-            if status > 1:
-                _raise("fmi2GetReal", status)
-        else:
-            self.fmu.fmi2GetReal(self.fmu.component, self.vr, self.n, self.buf)
+        self._call(self._get, "fmi2GetReal")
         return self.view.copy()
 
     def set(self, values):
         """Sets the values (a sequence of n numbers)."""
         self.view[:] = values
+        self._call(self._set, "fmi2SetReal")
+
+    def _call(self, raw, name):
         if self._raw:
-            status = self._set(self.fmu.component, self.vr, self.n, self.buf)
+            status = raw(self.fmu.component, self.vr, self.n, self.buf)
             if status > 1:
-                _raise("fmi2SetReal", status)
+                from fmpy.fmi1 import FMICallException
+                raise FMICallException(function=name, status=status)
         else:
-            self.fmu.fmi2SetReal(self.fmu.component, self.vr, self.n, self.buf)
-
-
-def _raise(function, status):
-    from fmpy.fmi1 import FMICallException
-    raise FMICallException(function=function, status=status)
+            getattr(self.fmu, name)(self.fmu.component, self.vr, self.n, self.buf)

@@ -794,7 +794,7 @@ impl System {
     /// `State::hub_pose`, formed again only when the prescribed values differ bit for bit from the
     /// last ones: they hold through a step's Newton iterations and frame updates, which read the pose
     /// in every residual and joint closure (with precone, pitch and a turned hub three Rodrigues
-    /// rotations a time, 4 % of the turbine blade's step).
+    /// rotations a time: 3 % of the turbine blade's instructions).
     pub fn hub_pose(&self, s: &State) -> HubPose {
         let key = [s.psi, s.pitch, s.precone, s.hub_x[0], s.hub_x[1], s.hub_x[2], s.hub_theta[0], s.hub_theta[1], s.hub_theta[2]].map(f64::to_bits);
         match self.hub_cache.get() {

@@ -1,11 +1,12 @@
-//! fmu-build: builds the release cdylib and packages `target/fmu/flexblade.fmu`.
+//! fmu-build: builds the release cdylib (the crate `flexblade-fmu`, `fmu-build/cdylib`) and packages
+//! `target/fmu/flexblade.fmu`.
 //!
 //! ```text
 //! cargo run --release -p fmu-build              # build the .so, write target/fmu/flexblade.fmu
 //! cargo run --release -p fmu-build -- --check   # fail if modelDescription/ or docs/variables.md is stale
 //! cargo run --release -p fmu-build -- --update  # rewrite modelDescription/modelDescription.xml and the table in docs/variables.md
 //! ```
-//! `--skip-cargo` packages the existing `target/release/libflexblade.so` without running cargo.
+//! `--skip-cargo` packages the existing `target/release/libflexblade_fmu.so` without running cargo.
 
 use std::path::PathBuf;
 use std::process::{Command, ExitCode};
@@ -65,15 +66,15 @@ fn build(skip_cargo: bool) -> Result<PathBuf, String> {
     if !skip_cargo {
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
         let status = Command::new(cargo)
-            .args(["build", "--release", "-p", "flexblade"])
+            .args(["build", "--release", "-p", "flexblade-fmu"])
             .current_dir(workspace_root())
             .status()
             .map_err(|e| format!("cannot run cargo: {e}"))?;
         if !status.success() {
-            return Err(format!("cargo build --release -p flexblade failed ({status})"));
+            return Err(format!("cargo build --release -p flexblade-fmu failed ({status})"));
         }
     }
-    let so = target_dir().join("release").join("libflexblade.so");
+    let so = target_dir().join("release").join("libflexblade_fmu.so");
     let out = target_dir().join("fmu").join(format!("{}.fmu", flexblade::fmi2::MODEL_IDENTIFIER));
     std::fs::create_dir_all(out.parent().expect("has a parent")).map_err(|e| e.to_string())?;
     let packed = without_debug_info(&so, &target_dir().join("fmu").join("libflexblade.so"));

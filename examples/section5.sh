@@ -5,6 +5,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+# The FMU's library and its packager in one cargo call, so that their two LTO links run side by side.
+cargo build --release -p flexblade-fmu -p fmu-build
 cargo run --release -p fmu-build
 bash tests/setup_venv.sh
 "$root/.venv/bin/python" examples/section5.py "$@"

@@ -16,8 +16,11 @@ venv_pid=$!
 # `fasttest`: release optimizations without LTO, parallel code generation; cargo locks each profile's
 # directory apart). The release build's single code-generation unit and LTO leave a core idle for much
 # of it: one after the other the two took 3 min 47 s and 3 min 35 s of CI's time.
+# One cargo call for the library (flexblade-fmu) and the packager first, so that the library's LTO
+# link and the packager's run side by side; `cargo run -p fmu-build` alone builds the packager, which
+# then builds the library, one after the other (CI's 561 s run: 51 s for that second build).
 fmu_log="$(mktemp)"
-cargo run --release -p fmu-build > "$fmu_log" 2>&1 &
+(cargo build --release -p flexblade-fmu -p fmu-build && cargo run --release -p fmu-build) > "$fmu_log" 2>&1 &
 fmu_pid=$!
 trap 'kill "$venv_pid" "$fmu_pid" 2>/dev/null; rm -f "$venv_log" "$fmu_log"' EXIT
 
@@ -28,7 +31,7 @@ cargo test --workspace --profile fasttest --tests || failed+=("cargo test")
 echo "== the examples compile (cargo build --workspace --profile fasttest --examples)"
 cargo build --workspace --profile fasttest --examples || failed+=("cargo build --examples")
 
-echo "== building the FMU (cargo run --release -p fmu-build)"
+echo "== building the FMU (cargo build --release -p flexblade-fmu -p fmu-build, cargo run --release -p fmu-build)"
 if ! wait "$fmu_pid"; then
     cat "$fmu_log"
     echo "run_all: building the FMU failed" >&2

@@ -51,7 +51,7 @@ class RealAccess:
     as fmpy does: FMICallException past a warning. fmpy's `getReal` and `setReal` build both ctypes
     arrays from Python objects on every call (177 µs to read the turbine blade's 356 outputs, 10 µs
     this way), and even its plain `fmi2GetReal` wrapper adds 1.7 µs a call (4.1 against 2.3 µs for
-    14 values), some 37 calls in each turbine step. With an `fmiCallLogger` on the FMU, fmpy's
+    14 values), and a turbine step makes some 21 such calls. With an `fmiCallLogger` on the FMU, fmpy's
     wrappers are used, so that the calls are logged."""
 
     def __init__(self, fmu, vrs):

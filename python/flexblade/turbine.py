@@ -156,8 +156,8 @@ def write_stiff_blade(src_folder, dst_folder, factor=1e4, torsion_only=False):
         elif len(fields) == 6 and stiffness_rows > 0:
             row = 6 - stiffness_rows
             if torsion_only:
-                g = math.sqrt(factor)
-                scale = [g * (g if row == 5 else 1.0) if j == 5 else (g if row == 5 else 1.0) for j in range(6)]
+                # Row and column 6 times √factor: K66 times factor, its couplings times √factor.
+                scale = [math.sqrt(factor) ** ((row == 5) + (j == 5)) for j in range(6)]
             else:
                 scale = [factor] * 6
             ln = "   " + "  ".join(f"{float(v) * c:.6E}" for v, c in zip(fields, scale))

@@ -47,6 +47,11 @@ unsafe fn numbers<'a>(p: *const f64, n: usize, what: &str) -> Result<&'a [f64], 
     Ok(unsafe { slice::from_raw_parts(p, n) })
 }
 
+/// `numbers` of an optional input: None for a null pointer.
+unsafe fn optional_numbers<'a>(p: *const f64, n: usize, what: &str) -> Result<Option<&'a [f64]>, String> {
+    if p.is_null() { Ok(None) } else { unsafe { numbers(p, n, what) }.map(Some) }
+}
+
 /// Writes one value per station and field as rows: field k of station j at k count + j (count the
 /// stations, dst's length over N).
 fn rows<const N: usize>(dst: &mut [f64], fields: impl Iterator<Item = [f64; N]>) {
@@ -89,7 +94,7 @@ pub unsafe extern "C" fn flexblade_bem_rotor_new(
         // SAFETY: the caller's contract.
         let (r, chord, twist, table) =
             unsafe { (numbers(r, n, "r")?, numbers(chord, n, "chord")?, numbers(twist, n, "twist")?, numbers(table, size, "table")?) };
-        let ac = if ac.is_null() { None } else { Some(unsafe { numbers(ac, 2 * n, "ac")? }) };
+        let ac = unsafe { optional_numbers(ac, 2 * n, "ac")? };
         Rotor::new(r, chord, twist, ac, r_hub, r_tip, blades, rho, grid0, step, table)
     }));
     match built {
@@ -131,7 +136,7 @@ pub unsafe extern "C" fn flexblade_bem_solve(
         // SAFETY: the caller's contract.
         let rotor = unsafe { rotor.as_ref() }.ok_or("null rotor")?;
         let (vx, vy, theta) = unsafe { (numbers(vx, count, "vx")?, numbers(vy, count, "vy")?, numbers(theta, count, "theta")?) };
-        let phi0 = if phi0.is_null() { None } else { Some(unsafe { numbers(phi0, count, "phi0")? }) };
+        let phi0 = unsafe { optional_numbers(phi0, count, "phi0")? };
         if out.is_null() {
             return Err("out: null pointer".to_string());
         }
@@ -187,7 +192,7 @@ pub unsafe extern "C" fn flexblade_bem_station_loads(
         let rotor = unsafe { rotor.as_ref() }.ok_or("null rotor")?;
         let size = count.checked_mul(MOTION).ok_or("count overflows")?;
         let (motion, a) = unsafe { (numbers(motion, size, "motion")?, numbers(air, AIR, "air")?) };
-        let phi0 = if phi0.is_null() { None } else { Some(unsafe { numbers(phi0, count, "phi0")? }) };
+        let phi0 = unsafe { optional_numbers(phi0, count, "phi0")? };
         if loads_blade.is_null() {
             return Err("loads_blade: null pointer".to_string());
         }

@@ -347,13 +347,30 @@ given, in the FMU's <code>resources/</code> directory, then in the current direc
 
 /// Writes the `.fmu` archive: modelDescription.xml, binaries/linux64/<id>.so, documentation/index.html
 /// and every file under `resources` (recursively) as resources/...
+///
+/// The archive is written beside `out` under a temporary name and renamed over it when complete, so
+/// that a reader never sees a half-written archive: the README test repackages the FMU while the
+/// other tests, on the other pytest worker, open it. A failed write leaves `out` as it was.
 pub fn write_fmu(out: &Path, shared_library: &Path, resources: &Path) -> Result<(), String> {
-    use zip::write::SimpleFileOptions;
     let err = |what: &str, e: &dyn std::fmt::Display| format!("{what}: {e}");
     let so = std::fs::read(shared_library).map_err(|e| err(&shared_library.display().to_string(), &e))?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| err(&dir.display().to_string(), &e))?;
     }
+    let mut tmp = out.as_os_str().to_owned();
+    tmp.push(format!(".{}.partial", std::process::id()));
+    let tmp = PathBuf::from(tmp);
+    let written = write_archive(&tmp, &so, resources)
+        .and_then(|()| std::fs::rename(&tmp, out).map_err(|e| err(&out.display().to_string(), &e)));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
+}
+
+fn write_archive(out: &Path, so: &[u8], resources: &Path) -> Result<(), String> {
+    use zip::write::SimpleFileOptions;
+    let err = |what: &str, e: &dyn std::fmt::Display| format!("{what}: {e}");
     let file = std::fs::File::create(out).map_err(|e| err(&out.display().to_string(), &e))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
@@ -362,7 +379,7 @@ pub fn write_fmu(out: &Path, shared_library: &Path, resources: &Path) -> Result<
         zip.write_all(data).map_err(|e| err(name, &e))
     };
     add("modelDescription.xml", model_description_xml().as_bytes(), 0o644)?;
-    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &so, 0o755)?;
+    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), so, 0o755)?;
     add("documentation/index.html", documentation_html().as_bytes(), 0o644)?;
     let mut files = Vec::new();
     collect_files(resources, &mut files).map_err(|e| err(&resources.display().to_string(), &e))?;

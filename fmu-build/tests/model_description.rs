@@ -117,3 +117,25 @@ fn model_structure_indices() {
     assert!(initial.contains(&n_dof));
     assert!(initial.windows(2).all(|w| w[0] < w[1]), "InitialUnknowns in variable order");
 }
+
+#[test]
+fn a_failed_write_leaves_the_archive_as_it_was() {
+    // write_fmu renames a complete archive over the old one, so a failed write (here: the resources
+    // directory is missing) leaves the old archive byte for byte, and no partial file beside it.
+    let dir = std::env::temp_dir().join(format!("fmu-build-test-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    std::fs::write(dir.join("resources").join("blade.csv"), "r,m\n0,1\n").unwrap();
+    std::fs::write(dir.join("lib.so"), b"not really a library").unwrap();
+    let out = dir.join("out").join("flexblade.fmu");
+    write_fmu(&out, &dir.join("lib.so"), &dir.join("resources")).expect("first write");
+    let before = std::fs::read(&out).unwrap();
+    let names: Vec<String> =
+        zip::ZipArchive::new(std::io::Cursor::new(&before)).unwrap().file_names().map(str::to_owned).collect();
+    assert!(names.iter().any(|n| n == "resources/blade.csv"), "{names:?}");
+    let failed = write_fmu(&out, &dir.join("lib.so"), &dir.join("no-such-resources"));
+    assert!(failed.as_ref().is_err_and(|e| e.contains("no-such-resources")), "{failed:?}");
+    assert!(std::fs::read(&out).unwrap() == before, "the failed write changed the archive");
+    let left: Vec<_> = std::fs::read_dir(dir.join("out")).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(left, vec![std::ffi::OsString::from("flexblade.fmu")], "files left beside the archive");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

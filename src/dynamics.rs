@@ -466,6 +466,12 @@ pub struct System {
     phi_before: Vec<f64>,
     /// Frame gap of each body at the end of a Newton round, work storage of `attempt`.
     gaps: Vec<f64>,
+    /// Each updated frame's origin velocity (fixed components), estimated free of the constrained
+    /// nodes' alternation at the step's first frame round (`frame_velocities`), work storage of `step`.
+    origin_v: Vec<Vector3<f64>>,
+    /// The same for node B of each body but the outermost (its own, in its predicted frame), for
+    /// ω (Eqs. 49-50).
+    end_v: Vec<Vector3<f64>>,
     /// The frames C and K (`mats`) were last formed in.
     formed_at: Vec<Frame>,
     /// A reduced body's A and P for its frame updates through the FE nodes; none for an FE body.
@@ -541,7 +547,7 @@ impl System {
             station_blocks.push(crate::station_block::StationBlock::new(k, on, &observers, b.n));
         }
         let block_work = std::cell::RefCell::new(vec![0.0; 2 * station_blocks.iter().map(|b| b.ld()).max().unwrap_or(0)]);
-        let mut sys = System { model, settings, load_point, stations, station_blocks, block_of, block_work, hub_cache: std::cell::Cell::new(None), pulse, mats, kkt: None, kkt_aux: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
+        let mut sys = System { model, settings, load_point, stations, station_blocks, block_of, block_work, hub_cache: std::cell::Cell::new(None), pulse, mats, kkt: None, kkt_aux: None, rhs: vec![0.0; n], dz: vec![0.0; n], spare: Vec::new(), factored: Factored::default(), factorizations: 0, ends: Ends::default(), end_loads: Vec::new(), phi_before: Vec::new(), gaps: Vec::new(), origin_v: Vec::new(), end_v: Vec::new(), formed_at: Vec::new(), nodal, node_s3, damped, fe_work, fe_out, red_work, cscale: 1.0, hub_columns, station_cols, newton_increments: Vec::new() };
         let order = sys.pattern_order();
         sys.kkt = Some(Box::new(SparseKkt::new(n, &order).expect("the model's K̂ pattern")));
         sys
@@ -1147,6 +1153,36 @@ impl System {
         b.node_a.displacement(y).norm().max(perp).max(twist)
     }
 
+    /// The velocities the frames are updated from at this step (`origin_v`, `end_v`): each
+    /// constrained boundary node's, with its relative velocity taken as the step mean, (u − u₀)/Δt
+    /// in its body's predicted frame, rather than its value at the step's end. Node A of an outer
+    /// body is read from the inner body's node B it is joined to, in the inner frame, which turns
+    /// with the rotor, so that the mean lags only the elastic motion.
+    ///
+    /// The index-3 Newmark step leaves an alternating error in constrained velocities that
+    /// positions do not carry. Copied into v_c (Eq. 42) and ω (Eqs. 49-50), it moved the frames'
+    /// predictions, and with a body turning 0.48 rad a step under them (12 rad/s at Δt = 0.04 s)
+    /// the loop grew an edgewise whirl until Newton failed (issue 18, docs/method.md). The frames
+    /// are a free choice; they only have to follow the nodes smoothly. The outermost node B, the
+    /// free tip, is read as it is.
+    fn frame_velocities(&mut self, s0: &State, s: &State) {
+        let dt = s.t - s0.t;
+        let model = &self.model;
+        let mean = |k: usize, node: &crate::substructure::Observer, s3: f64| {
+            let (u, u0) = (node.displacement(model.body_slice(k, &s.z)), node.displacement(model.body_slice(k, &s0.z)));
+            let z = Vector3::zeros();
+            s.frames[k].point_kinematics(&NodeMotion { x: Vector3::new(0.0, 0.0, s3) + u, xd: (u - u0) / dt, xdd: z, phi: z, phid: z, phidd: z }).1
+        };
+        let nb = model.bodies.len();
+        let (mut a, mut b) = (std::mem::take(&mut self.origin_v), std::mem::take(&mut self.end_v));
+        b.clear();
+        b.extend((0..nb - 1).map(|k| mean(k, &model.bodies[k].node_b, model.bodies[k].length)));
+        a.clear();
+        a.push(mean(0, &model.bodies[0].node_a, 0.0));
+        a.extend_from_slice(&b);
+        (self.origin_v, self.end_v) = (a, b);
+    }
+
     /// Updates the frame of body k from its boundary nodes (Eqs. 41-54) and re-expresses the body's
     /// state in the new frame.
     ///
@@ -1163,6 +1199,8 @@ impl System {
     /// energy injection and an axial ringing of the multipliers that grows as Δt shrinks.
     ///
     /// The shift moves the joined nodes by O(Δθ u), which `step` closes by a position-only correction.
+    ///
+    /// With `FrameRates::StepDifferences` the new origin's velocity is `origin_v`'s estimate.
     fn update_frame(&mut self, k: usize, s: &mut State, rates: FrameRates, spin: &Vector3<f64>) {
         let b = &self.model.bodies[k];
         let old = s.frames[k];
@@ -1201,8 +1239,16 @@ impl System {
             let i = 6 * j;
             NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(y[0], i), xd: v3(y[1], i), xdd: v3(y[2], i), phi: v3(y[0], i + 3), phid: v3(y[1], i + 3), phidd: v3(y[2], i + 3) }
         };
-        let na = node(0, 0.0);
-        let new = old.updated(&na.with_angular_rates(), &node(nodes - 1, b.length).with_angular_rates(), rates, spin);
+        let mut na = node(0, 0.0);
+        if let (FrameRates::StepDifferences { .. }, Some(v)) = (rates, self.origin_v.get(k)) {
+            // The relative velocity that gives node A the estimated absolute velocity.
+            na.xd = old.r.transpose() * (v - old.vc) - old.omega.cross(&na.x);
+        }
+        let mut nb = node(nodes - 1, b.length);
+        if let (FrameRates::StepDifferences { .. }, Some(v)) = (rates, self.end_v.get(k)) {
+            nb.xd = old.r.transpose() * (v - old.vc) - old.omega.cross(&nb.x);
+        }
+        let new = old.updated(&na.with_angular_rates(), &nb.with_angular_rates(), rates, spin);
         let dtheta = spurrier(&(old.r.transpose() * new.r));
         let shift = na.x;
         let map = old.rates_map(&new);
@@ -1471,6 +1517,9 @@ impl System {
                 self.record_constraints(&s);
             }
             let mut any = false;
+            if !updated_once && !self.settings.paper_frame_rates {
+                self.frame_velocities(s0, &s);
+            }
             let spin = self.root_spin(&s);
             for k in 0..self.model.bodies.len() {
                 let (gap, lk) = (self.gaps[k], self.model.bodies[k].length);

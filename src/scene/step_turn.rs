@@ -1,36 +1,60 @@
-//! How far the rotor turns in one step, against where the step was measured to stay stable. At high
-//! rotor speed with little numerical damping a long step goes unstable (issue 18's fast rotation,
-//! 12 rad/s: Newmark at α = 0.08 and generalized-α at ρ∞ = 0.5-0.9 fail from Δt = 0.04 s, 0.48 rad a
-//! step, the edgewise deflection growing without oscillating until Newton fails; at 0.02 s, 0.24 rad a
-//! step, every setting runs; α = 0.3 and ρ∞ = 0 run every step of the map up to 0.2 s, 2.4 rad a step;
-//! docs/method.md). The cause is not found, so the scene says so when it runs there.
+//! How far the rotor turns in one step, against where the step was measured to hold. At high rotor
+//! speed a long step with little numerical damping goes unstable (issue 18's fast rotation, 12 rad/s,
+//! the full model, 2 x 10 elements, 40 s; docs/method.md):
+//! - up to Δt = 0.02 s, 0.24 rad a step, every setting runs;
+//! - at 0.04 s, 0.48 rad a step, Newmark with α = 0.08-0.3 and generalized-α with ρ∞ = 0 run, the
+//!   edgewise ringing decaying (since the frames take their velocities as step means,
+//!   `System::frame_velocities`; before, α = 0.08 failed at 21.9 s); Newmark with α = 0.05 and
+//!   generalized-α with ρ∞ = 0.3-0.852 grow an edgewise whirl (0.4-2.3 m by 40 s), ρ∞ = 0.9 fails;
+//! - from 0.05 s (0.6 rad a step) on, α = 0.08 grows (2.8 m); at 0.08 s (0.96 rad) every setting
+//!   measured, α = 0.3 and ρ∞ = 0 included, whirls to 9-20 m edgewise.
+//!
+//! The cause of what is left is not found, so the scene says so when it runs there.
 
 use super::config::{Integrator, SceneConfig};
 
 /// Rotor turn per step, rad, beyond which a step was measured unstable with little numerical damping.
 pub const MAX_TURN: f64 = 0.3;
-/// The turn per step measured stable there, rad (the fast rotation at Δt = 0.02 s).
+/// Rotor turn per step, rad, beyond which no setting was measured to hold.
+pub const MAX_DAMPED_TURN: f64 = 0.5;
+/// The turn per step measured stable with every setting, rad (the fast rotation at Δt = 0.02 s).
 const SAFE_TURN: f64 = 0.24;
+/// The turn per step measured stable with the damping of `damped_enough`, rad (Δt = 0.04 s).
+const DAMPED_TURN: f64 = 0.48;
 
-/// Whether the configuration's numerical damping is among those measured stable at long steps
-/// (Newmark with α ≥ 0.3, generalized-α with ρ∞ = 0).
-fn strongly_damped(cfg: &SceneConfig) -> bool {
+/// Whether the configuration's numerical damping is among those measured to hold up to
+/// `MAX_DAMPED_TURN` (Newmark with α ≥ 0.08, generalized-α with ρ∞ = 0).
+fn damped_enough(cfg: &SceneConfig) -> bool {
     match cfg.integrator {
-        Integrator::Newmark => cfg.alpha >= 0.3,
+        Integrator::Newmark => cfg.alpha >= 0.08,
         Integrator::GeneralizedAlpha => cfg.rho_inf <= 1e-12,
     }
 }
 
-/// The reason a step may fail at rotor speed `omega` (rad/s), if the rotor turns more than `MAX_TURN`
-/// a step and the damping is not one measured to hold there.
+/// The reason a step may fail or go wrong at rotor speed `omega` (rad/s): the rotor turns more than
+/// `MAX_TURN` a step and the damping is not one measured to hold there, or more than
+/// `MAX_DAMPED_TURN`, where none was.
 pub fn note(cfg: &SceneConfig, omega: f64) -> Option<String> {
     let turn = omega.abs() * cfg.dt;
-    (turn > MAX_TURN && !strongly_damped(cfg)).then(|| {
-        format!(
-            "the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s): beyond {MAX_TURN} rad a step a long step at high speed was measured unstable with this little numerical damping (issue 18's fast rotation fails at 0.48 rad a step with alpha = 0.08 and rho_inf = 0.5-0.9, runs at 0.24); keep dt at most {SAFE_TURN} rad over the highest rotor speed (here dt <= {:.4} s), or set alpha >= 0.3 (integrator 0) or rho_inf = 0 (integrator 1)",
+    if turn <= MAX_TURN || (turn <= MAX_DAMPED_TURN && damped_enough(cfg)) {
+        return None;
+    }
+    let advice = format!(
+        "keep dt at most {SAFE_TURN} rad over the highest rotor speed (here dt <= {:.4} s), or at most {DAMPED_TURN} rad (dt <= {:.4} s) with alpha >= 0.08 (integrator 0) or rho_inf = 0 (integrator 1)",
+        SAFE_TURN / omega.abs(),
+        DAMPED_TURN / omega.abs()
+    );
+    if turn > MAX_DAMPED_TURN {
+        Some(format!(
+            "the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s): beyond {MAX_DAMPED_TURN} rad a step a long step at high speed was measured unstable with every numerical damping tried (issue 18's fast rotation grows an edgewise whirl of 9-20 m at 0.96 rad a step, alpha = 0.3 and rho_inf = 0 included); {advice}",
             omega.abs(),
-            cfg.dt,
-            SAFE_TURN / omega.abs()
-        )
-    })
+            cfg.dt
+        ))
+    } else {
+        Some(format!(
+            "the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s): beyond {MAX_TURN} rad a step a long step at high speed was measured unstable with this little numerical damping (issue 18's fast rotation grows an edgewise whirl at 0.48 rad a step with alpha = 0.05 and rho_inf = 0.3-0.9, runs at 0.24); {advice}",
+            omega.abs(),
+            cfg.dt
+        ))
+    }
 }

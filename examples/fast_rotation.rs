@@ -1,11 +1,11 @@
 //! Issue 18's fast-rotation scene at one setting: a uniform 31.6 m blade (G J = 1e7) on a prescribed
 //! speed ramped from 0 to 12 rad/s over `ramp` s (0: at full speed from the start), a 2 kN tip pulse for
 //! 0.05 s at `pulse` s; prints whether it ran to `t_end`, where it failed, and the edgewise tip
-//! deflection's peak after the pulse and its amplitude over the last 2 s.
+//! deflection's peak after the pulse, its amplitude over the last 2 s and in each 5 s window.
 //!
 //! `cargo run --release --example fast_rotation -- [key=value ...]`
 //! Keys: dt, alpha, integrator (0/1), rho_inf, reduction, substructures, elements, t_end, ramp,
-//! pulse, omega, update_frames (0/1).
+//! pulse, omega, update_frames (0/1), frame_update_tol, geometric_stiffness (0/1).
 
 use flexblade::beam::UniformBlade;
 use flexblade::scene::{BladeSource, Inputs, Integrator, Reduction, RootJoint, Scene, SceneConfig};
@@ -37,6 +37,8 @@ fn main() {
             "substructures" => cfg.substructures = f() as usize,
             "elements" => cfg.elements = f() as usize,
             "update_frames" => cfg.update_frames = f() != 0.0,
+            "frame_update_tol" => cfg.frame_update_tol = f(),
+            "geometric_stiffness" => cfg.geometric_stiffness = f() != 0.0,
             "t_end" => t_end = f(),
             "ramp" => ramp = f(),
             "pulse" => pulse = f(),
@@ -52,6 +54,8 @@ fn main() {
     let mut s = Scene::new(&cfg).unwrap_or_else(|e| panic!("refused: {e}"));
     let steps = (t_end / h).round() as usize;
     let (mut peak, mut late) = (0.0_f64, 0.0_f64);
+    // The edgewise deflection's largest magnitude in each 5 s window.
+    let mut windows = vec![0.0_f64; (t_end / 5.0).ceil() as usize];
     let mut failed = None;
     for k in 1..=steps {
         let t = k as f64 * h;
@@ -66,10 +70,14 @@ fn main() {
         if t > pulse {
             peak = peak.max(lm.tip_edge.abs());
         }
+        let w = (((t - 1e-9) / 5.0) as usize).min(windows.len() - 1);
+        windows[w] = windows[w].max(lm.tip_edge.abs());
         if t > t_end - 2.0 {
             late = late.max(lm.tip_edge.abs());
         }
     }
+    let w: Vec<String> = windows.iter().map(|x| format!("{x:.2e}")).collect();
+    println!("edge by 5 s window, m: {}", w.join(" "));
     match failed {
         Some(e) => println!("FAIL peak_edge {peak:.4e} m; {e}"),
         None => println!("ran to {t_end} s: peak_edge {peak:.4e} m, last 2 s {late:.4e} m"),

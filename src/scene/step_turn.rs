@@ -9,6 +9,10 @@
 //! - from 0.05 s (0.6 rad a step) on, α = 0.08 grows (2.8 m); at 0.08 s (0.96 rad) every setting
 //!   measured, α = 0.3 and ρ∞ = 0 included, whirls to 9-20 m edgewise.
 //!
+//! At lower speed a longer turn can hold: the stability map's Section 5 scene at twice its speed
+//! (3.2 rad/s) runs at 0.64 rad a step (Δt = 0.2 s) within 5 % with α = 0.05-0.15 (docs/study.md).
+//! The rule below is the fast scene's, so it may warn where a slower scene would hold.
+//!
 //! The cause of what is left is not found, so the scene says so when it runs there.
 
 use super::config::{Integrator, SceneConfig};
@@ -46,7 +50,7 @@ pub fn note(cfg: &SceneConfig, omega: f64) -> Option<String> {
     );
     if turn > MAX_DAMPED_TURN {
         Some(format!(
-            "the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s): beyond {MAX_DAMPED_TURN} rad a step a long step at high speed was measured unstable with every numerical damping tried (issue 18's fast rotation grows an edgewise whirl of 9-20 m at 0.96 rad a step, alpha = 0.3 and rho_inf = 0 included); {advice}",
+            "the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s): beyond {MAX_DAMPED_TURN} rad a step no numerical damping was measured to hold at high speed (issue 18's fast rotation, 12 rad/s, grows an edgewise whirl of 9-20 m at 0.96 rad a step, alpha = 0.3 and rho_inf = 0 included; the stability map's 3.2 rad/s scene holds at 0.64 rad a step with alpha 0.05-0.15); {advice}",
             omega.abs(),
             cfg.dt
         ))

@@ -1239,14 +1239,16 @@ impl System {
             let i = 6 * j;
             NodeMotion { x: Vector3::new(0.0, 0.0, s3) + v3(y[0], i), xd: v3(y[1], i), xdd: v3(y[2], i), phi: v3(y[0], i + 3), phid: v3(y[1], i + 3), phidd: v3(y[2], i + 3) }
         };
-        let mut na = node(0, 0.0);
-        if let (FrameRates::StepDifferences { .. }, Some(v)) = (rates, self.origin_v.get(k)) {
-            // The relative velocity that gives node A the estimated absolute velocity.
-            na.xd = old.r.transpose() * (v - old.vc) - old.omega.cross(&na.x);
-        }
-        let mut nb = node(nodes - 1, b.length);
-        if let (FrameRates::StepDifferences { .. }, Some(v)) = (rates, self.end_v.get(k)) {
-            nb.xd = old.r.transpose() * (v - old.vc) - old.omega.cross(&nb.x);
+        let (mut na, mut nb) = (node(0, 0.0), node(nodes - 1, b.length));
+        if let FrameRates::StepDifferences { .. } = rates {
+            // The relative velocities that give the nodes the estimated absolute ones.
+            let relative = |m: &mut NodeMotion, v: Option<&Vector3<f64>>| {
+                if let Some(v) = v {
+                    m.xd = old.r.transpose() * (v - old.vc) - old.omega.cross(&m.x);
+                }
+            };
+            relative(&mut na, self.origin_v.get(k));
+            relative(&mut nb, self.end_v.get(k));
         }
         let new = old.updated(&na.with_angular_rates(), &nb.with_angular_rates(), rates, spin);
         let dtheta = spurrier(&(old.r.transpose() * new.r));

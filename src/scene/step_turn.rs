@@ -43,22 +43,15 @@ pub fn note(cfg: &SceneConfig, omega: f64) -> Option<String> {
     if turn <= MAX_TURN || (turn <= MAX_DAMPED_TURN && damped_enough(cfg)) {
         return None;
     }
-    let advice = format!(
-        "keep dt at most {SAFE_TURN} rad over the highest rotor speed (here dt <= {:.4} s), or at most {DAMPED_TURN} rad (dt <= {:.4} s) with alpha >= 0.08 (integrator 0) or rho_inf = 0 (integrator 1)",
+    let turn_text = format!("the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s)", omega.abs(), cfg.dt);
+    let measured = if turn > MAX_DAMPED_TURN {
+        format!("beyond {MAX_DAMPED_TURN} rad a step no numerical damping was measured to hold at high speed (issue 18's fast rotation, 12 rad/s, grows an edgewise whirl of 9-20 m at 0.96 rad a step, alpha = 0.3 and rho_inf = 0 included; the stability map's 3.2 rad/s scene holds at 0.64 rad a step with alpha 0.05-0.15)")
+    } else {
+        format!("beyond {MAX_TURN} rad a step a long step at high speed was measured unstable with this little numerical damping (issue 18's fast rotation grows an edgewise whirl at 0.48 rad a step with alpha = 0.05 and rho_inf = 0.3-0.9, runs at 0.24)")
+    };
+    Some(format!(
+        "{turn_text}: {measured}; keep dt at most {SAFE_TURN} rad over the highest rotor speed (here dt <= {:.4} s), or at most {DAMPED_TURN} rad (dt <= {:.4} s) with alpha >= 0.08 (integrator 0) or rho_inf = 0 (integrator 1)",
         SAFE_TURN / omega.abs(),
         DAMPED_TURN / omega.abs()
-    );
-    if turn > MAX_DAMPED_TURN {
-        Some(format!(
-            "the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s): beyond {MAX_DAMPED_TURN} rad a step no numerical damping was measured to hold at high speed (issue 18's fast rotation, 12 rad/s, grows an edgewise whirl of 9-20 m at 0.96 rad a step, alpha = 0.3 and rho_inf = 0 included; the stability map's 3.2 rad/s scene holds at 0.64 rad a step with alpha 0.05-0.15); {advice}",
-            omega.abs(),
-            cfg.dt
-        ))
-    } else {
-        Some(format!(
-            "the rotor turns {turn:.2} rad a step (rotor speed {:.3} rad/s, dt {} s): beyond {MAX_TURN} rad a step a long step at high speed was measured unstable with this little numerical damping (issue 18's fast rotation grows an edgewise whirl at 0.48 rad a step with alpha = 0.05 and rho_inf = 0.3-0.9, runs at 0.24); {advice}",
-            omega.abs(),
-            cfg.dt
-        ))
-    }
+    ))
 }

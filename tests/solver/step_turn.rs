@@ -8,27 +8,38 @@
 use super::robustness::{Method, Model, SceneKind, setup};
 use flexblade::scene::{Scene, SceneConfig};
 
-/// Runs the fast rotation at `dt` (communication step `dt`) with Newmark's `alpha` to `t_end` or its
-/// failure: (warnings, the failure's message).
-fn run(dt: f64, alpha: f64, t_end: f64) -> (Vec<String>, Option<String>) {
-    let s = setup(SceneKind::FastRotation, Model::FixedFixed, Method::Newmark, t_end);
+/// What a run of the fast rotation gives: the long-step warnings, the failure's message, and the tip
+/// deflections (flapwise, edgewise) at every communication point up to the end or the failure.
+struct Run {
+    warnings: Vec<String>,
+    failure: Option<String>,
+    tips: Vec<[f64; 2]>,
+}
+
+/// Runs the fast rotation with `model` at `dt` (communication step `dt`) and Newmark's `alpha` to
+/// `t_end` or its failure.
+fn run(model: Model, dt: f64, alpha: f64, t_end: f64) -> Run {
+    let s = setup(SceneKind::FastRotation, model, Method::Newmark, t_end);
     let mut scene = Scene::new(&SceneConfig { dt, alpha, ..s.cfg }).unwrap();
-    let mut warnings = Vec::new();
+    let mut r = Run { warnings: Vec::new(), failure: None, tips: Vec::new() };
     for k in 1..=(t_end / dt).round() as usize {
-        let r = scene.advance(dt, &(s.inputs)(k as f64 * dt));
-        warnings.extend(scene.take_messages().into_iter().filter(|m| m.starts_with("warning: the rotor turns")));
-        if let Err(e) = r {
-            return (warnings, Some(e.to_string()));
+        let step = scene.advance(dt, &(s.inputs)(k as f64 * dt));
+        r.warnings.extend(scene.take_messages().into_iter().filter(|m| m.starts_with("warning: the rotor turns")));
+        if let Err(e) = step {
+            r.failure = Some(e.to_string());
+            break;
         }
+        let lm = scene.loads_and_motion();
+        r.tips.push([lm.tip_flap, lm.tip_edge]);
     }
-    (warnings, None)
+    r
 }
 
 #[test]
 fn a_long_step_at_high_speed_is_named() {
     // α = 0.05 at 0.48 rad a step: warned once, with what to set instead. Measured: the run goes on
     // with the whirl growing (2.3 m edgewise at 40 s); should it fail, the message names the turn.
-    let (warnings, failure) = run(0.04, 0.05, 30.0);
+    let Run { warnings, failure, .. } = run(Model::FixedFixed, 0.04, 0.05, 30.0);
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     let w = &warnings[0];
     assert!(w.contains("0.48 rad a step") && w.contains("keep dt at most 0.24 rad over the highest rotor speed") && w.contains("alpha >= 0.08"), "{w}");
@@ -36,26 +47,12 @@ fn a_long_step_at_high_speed_is_named() {
         assert!(e.contains("Newton") && e.contains("rad a step"), "{e}");
     }
     // 0.96 rad a step: warned whatever the damping (α = 0.3 whirls to 9 m edgewise there).
-    let (warnings, _) = run(0.08, 0.3, 6.0);
+    let warnings = run(Model::FixedFixed, 0.08, 0.3, 6.0).warnings;
     assert!(warnings.len() == 1 && warnings[0].contains("beyond 0.5 rad a step"), "{warnings:?}");
     for (dt, alpha) in [(0.02, 0.08), (0.04, 0.08)] {
-        let (warnings, failure) = run(dt, alpha, 30.0);
+        let Run { warnings, failure, .. } = run(Model::FixedFixed, dt, alpha, 30.0);
         assert!(warnings.is_empty() && failure.is_none(), "dt {dt}, alpha {alpha}: {warnings:?} {failure:?}");
     }
-}
-
-/// Tip deflections (flapwise, edgewise) at every communication point of the fast rotation run at
-/// `dt` to 30 s with the given model and Newmark α = 0.08; None if a step failed.
-fn tips(model: Model, dt: f64) -> Option<Vec<[f64; 2]>> {
-    let s = setup(SceneKind::FastRotation, model, Method::Newmark, 30.0);
-    let mut scene = Scene::new(&SceneConfig { dt, alpha: 0.08, ..s.cfg }).unwrap();
-    let mut out = Vec::new();
-    for k in 1..=(30.0 / dt).round() as usize {
-        scene.advance(dt, &(s.inputs)(k as f64 * dt)).ok()?;
-        let lm = scene.loads_and_motion();
-        out.push([lm.tip_flap, lm.tip_edge]);
-    }
-    Some(out)
 }
 
 #[test]
@@ -66,8 +63,12 @@ fn frames_from_step_mean_velocities_hold_the_long_step() {
     // step-mean velocities (`System::frame_velocities`) both models run to 30 s, the edgewise
     // ringing decays, and the flapwise tip follows the run at half the step.
     for model in [Model::Full, Model::FixedFixed] {
-        let long = tips(model, 0.04).unwrap_or_else(|| panic!("{model:?}: the long step failed"));
-        let short = tips(model, 0.02).unwrap_or_else(|| panic!("{model:?}: the short step failed"));
+        let tips = |dt: f64| {
+            let r = run(model, dt, 0.08, 30.0);
+            assert!(r.failure.is_none(), "{model:?}: dt {dt} s failed: {:?}", r.failure);
+            r.tips
+        };
+        let (long, short) = (tips(0.04), tips(0.02));
         // The edgewise deflection is the spin-up's lag (1.4 m) and its ringing at about the rotor
         // speed, whose phase the longer step shifts (Newmark's period error, (ω Δt)²/12 a period);
         // the flapwise one is the 2 kN pulse's (7 mm). So the peaks are compared, not the samples.

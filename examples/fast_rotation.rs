@@ -5,7 +5,8 @@
 //!
 //! `cargo run --release --example fast_rotation -- [key=value ...]`
 //! Keys: dt, alpha, integrator (0/1), rho_inf, reduction, substructures, elements, t_end, ramp,
-//! pulse, omega, update_frames (0/1), frame_update_tol, geometric_stiffness (0/1).
+//! pulse, omega, trace (print the tip every so many s), update_frames (0/1), frame_update_tol,
+//! geometric_stiffness (0/1).
 
 use flexblade::beam::UniformBlade;
 use flexblade::scene::{BladeSource, Inputs, Integrator, Reduction, RootJoint, Scene, SceneConfig};
@@ -24,7 +25,7 @@ fn main() {
         reduction: Reduction::Full,
         ..SceneConfig::default()
     };
-    let (mut t_end, mut ramp, mut pulse, mut omega) = (40.0, 5.0, 8.0, 12.0);
+    let (mut t_end, mut ramp, mut pulse, mut omega, mut trace) = (40.0, 5.0, 8.0, 12.0, 0.0);
     for arg in std::env::args().skip(1) {
         let (k, v) = arg.split_once('=').unwrap_or_else(|| panic!("argument '{arg}' is not key=value"));
         let f = || v.parse::<f64>().unwrap_or_else(|_| panic!("{k}: '{v}' is not a number"));
@@ -43,6 +44,7 @@ fn main() {
             "ramp" => ramp = f(),
             "pulse" => pulse = f(),
             "omega" => omega = f(),
+            "trace" => trace = f(),
             _ => panic!("unknown key '{k}'"),
         }
     }
@@ -67,6 +69,9 @@ fn main() {
             break;
         }
         let lm = s.loads_and_motion();
+        if trace > 0.0 && (t / trace - (t / trace).round()).abs() < 1e-6 {
+            println!("t {t:.4} flap {:.5e} edge {:.5e} speed {:.6e} kinetic {:.6e} strain {:.6e}", lm.tip_flap, lm.tip_edge, lm.rotor_speed, lm.kinetic_energy, lm.strain_energy);
+        }
         if t > pulse {
             peak = peak.max(lm.tip_edge.abs());
         }

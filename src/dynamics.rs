@@ -1141,6 +1141,22 @@ impl System {
         s.frames[0].point_rotation(&m).1
     }
 
+    /// The root node's angular velocity over the step from s0 to s, fixed components: the turn
+    /// log(R*₀ᵀ R*) of its triad R* = R exp(φ̃_A) over Δt, the step mean (the frames' twist rate,
+    /// `Frame::updated`).
+    ///
+    /// The root node is held to the hub, and the index-3 trapezoidal rule (α = 0) leaves its
+    /// angular velocity an alternating error that nothing damps. Read at the step's end, as
+    /// `root_spin` does, it fed the frames' twist rate, and on issue 18's blade at a constant
+    /// 12 rad/s (one substructure, Δt = 5e-3 s) the alternation grew from below 1e-6 rad/s at 40 s
+    /// to 4 rad/s at 54 s, when Newton failed. The step mean of an alternation is its mean.
+    fn root_spin_mean(&self, s0: &State, s: &State) -> Vector3<f64> {
+        let node = &self.model.bodies[0].node_a;
+        let triad = |x: &State| x.frames[0].r * crate::frame::rodrigues(&node.rotation(self.model.body_slice(0, &x.z)));
+        let r0 = triad(s0);
+        r0 * spurrier(&(r0.transpose() * triad(s))) / (s.t - s0.t)
+    }
+
     /// Frame gap of body k: max(|u_A|, |u_B⊥|), and |φ̄3| L_k with the paper's frame rates, m.
     fn gap(&self, k: usize, z: &[f64]) -> f64 {
         let b = &self.model.bodies[k];
@@ -1522,7 +1538,7 @@ impl System {
             if !updated_once && !self.settings.paper_frame_rates {
                 self.frame_velocities(s0, &s);
             }
-            let spin = self.root_spin(&s);
+            let spin = self.root_spin_mean(s0, &s);
             for k in 0..self.model.bodies.len() {
                 let (gap, lk) = (self.gaps[k], self.model.bodies[k].length);
                 let need = if self.settings.frame_update_tol == 0.0 {

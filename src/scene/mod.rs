@@ -575,7 +575,7 @@ impl Scene {
             let next = match Self::substep(&mut self.sys, &mut self.messages, cur.as_ref().unwrap_or(&self.state), t_end, &si, 0) {
                 Ok(n) => n,
                 Err(SolverError::Step { time, reason }) => {
-                    let speed = self.rotor_speed(cur.as_ref().unwrap_or(&self.state));
+                    let speed = self.held_speed(cur.as_ref().unwrap_or(&self.state));
                     let mut reason = match self.speed_note(speed) {
                         Some(note) => format!("{reason}; {note}"),
                         None => reason,
@@ -607,7 +607,7 @@ impl Scene {
         let old = std::mem::replace(&mut self.state, s);
         self.sys.recycle(old);
         if self.speed.is_some() || !self.turn_warned {
-            let speed = self.rotor_speed(&self.state);
+            let speed = self.held_speed(&self.state);
             if self.speed.is_some() {
                 self.check_speed(speed);
             }
@@ -652,6 +652,16 @@ impl Scene {
     }
 
     /// The rotor speed of a state: the root triad's angular velocity about the hub's x1, rad/s.
+    /// The rotor speed the notes judge, rad/s: the prescribed one with the root held to the hub
+    /// (root joints 2 and 3), whose node's angular velocity carries the index-3 step's alternation
+    /// (a failing step at α = 0 read 34 554 rad/s there against 12 prescribed); the hinge's otherwise.
+    fn held_speed(&self, s: &State) -> f64 {
+        match self.cfg.root_joint {
+            RootJoint::Hinge => self.rotor_speed(s),
+            RootJoint::Clamped | RootJoint::PrescribedSpeed => s.psi_rate,
+        }
+    }
+
     fn rotor_speed(&self, s: &State) -> f64 {
         let m = self.sys.motion(0, &self.sys.model.bodies[0].node_a, 0.0, s);
         (self.sys.hub_pose(s).r * Vector3::x()).dot(&s.frames[0].point_rotation(&m).1)

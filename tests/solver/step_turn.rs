@@ -80,3 +80,33 @@ fn frames_from_step_mean_velocities_hold_the_long_step() {
         assert!(edge_late < 0.01, "{model:?}: the edgewise ringing did not decay ({edge_late:.3e} of its peak in the last 2 s)");
     }
 }
+
+#[test]
+fn the_undamped_step_holds_the_root_nodes_alternation() {
+    // Issue 18 at α = 0 (the trapezoidal rule): one substructure of 20 elements at a constant
+    // 12 rad/s from the start (whose impulsive start leaves a 0.43 m edgewise vibration that nothing
+    // damps), the fast rotation's 2 kN tip pulse at 1 s, Δt = 5e-3 s. The frames' twist rate was read from the root node's angular velocity at
+    // the step's end, which carries the index-3 step's undamped alternation; that alternation grew
+    // from below 1e-6 rad/s at 40 s to 4 rad/s, and Newton failed at 54.5 s. From the step mean
+    // (`System::root_spin_mean`) it runs, and with nothing to damp it the edgewise amplitude holds:
+    // 55-60 s against 10-15 s within 2 % (measured 0.2 %; 0.7 % by 200 s).
+    let s = setup(SceneKind::FastRotation, Model::Full, Method::Newmark, 60.0);
+    let dt = 0.005;
+    let cfg = SceneConfig { dt, alpha: 0.0, substructures: 1, elements: 20, rotor_speed0: 12.0, ..s.cfg };
+    let mut scene = Scene::new(&cfg).unwrap();
+    let (mut early, mut late) = (0.0_f64, 0.0_f64);
+    for k in 1..=(60.0 / dt).round() as usize {
+        let t = k as f64 * dt;
+        let f = if t > 1.0 + 1e-9 && t <= 1.05 + 1e-9 { 2000.0 } else { 0.0 };
+        let inputs = flexblade::scene::Inputs { f_ext: [f, 0.0, 0.0], rotor_speed_in: 12.0, ..flexblade::scene::Inputs::default() };
+        scene.advance(dt, &inputs).unwrap_or_else(|e| panic!("t = {t:.3} s: {e}"));
+        let edge = scene.loads_and_motion().tip_edge.abs();
+        if (10.0..15.0).contains(&t) {
+            early = early.max(edge);
+        } else if t >= 55.0 {
+            late = late.max(edge);
+        }
+    }
+    eprintln!("edgewise amplitude: {early:.5e} m at 10-15 s, {late:.5e} m at 55-60 s");
+    assert!(early > 0.3 && (late / early - 1.0).abs() < 0.02, "edgewise amplitude {early:.4e} m at 10-15 s, {late:.4e} m at 55-60 s");
+}

@@ -4,6 +4,7 @@ pub mod config;
 pub mod outputs;
 mod speed_range;
 mod step_turn;
+mod undamped;
 
 pub use config::{BladeSource, Inputs, Integrator, Reduction, RootJoint, SceneConfig, SceneLoad, StationLoadFrame, MAX_PRECONE, MAX_STATIONS};
 pub use outputs::{Diagnostics, FrameOutput, Outputs, StationOutput};
@@ -35,6 +36,7 @@ pub struct Snapshot {
     state: State,
     speed: Option<speed_range::Learnt>,
     turn_warned: bool,
+    undamped_warned: bool,
 }
 
 impl Snapshot {
@@ -59,6 +61,8 @@ pub struct Scene {
     speed: Option<speed_range::SpeedWatch>,
     /// Whether the warning that the rotor turns too far a step (`step_turn`) was logged.
     turn_warned: bool,
+    /// Whether the warning that the rotor turns without numerical damping (`undamped`) was logged.
+    undamped_warned: bool,
     /// Work storage of `outputs` for the boundary nodes (`Model::fill_ends`), so that reading the
     /// outputs allocates nothing (`Model::ends` allocated three vectors a call).
     ends: std::cell::RefCell<crate::assembly::Ends>,
@@ -320,7 +324,7 @@ impl Scene {
             messages.insert(1 + k, format!("blade: {note}"));
         }
         let build = BUILDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-        let mut scene = Scene { build, cfg: cfg.clone(), sys, state, table, messages, speed: None, turn_warned: false, ends: Default::default() };
+        let mut scene = Scene { build, cfg: cfg.clone(), sys, state, table, messages, speed: None, turn_warned: false, undamped_warned: false, ends: Default::default() };
         if let Some(mut w) = speed {
             if let Some(m) = w.at_own_speed(&scene) {
                 scene.messages.push(m);
@@ -580,7 +584,7 @@ impl Scene {
                         Some(note) => format!("{reason}; {note}"),
                         None => reason,
                     };
-                    if let Some(note) = step_turn::note(&self.cfg, speed) {
+                    for note in [step_turn::note(&self.cfg, speed), undamped::note(&self.cfg, speed)].into_iter().flatten() {
                         reason = format!("{reason}; {note}");
                     }
                     return Err(SolverError::Step { time, reason });
@@ -606,13 +610,17 @@ impl Scene {
         self.update_azimuth(&mut s);
         let old = std::mem::replace(&mut self.state, s);
         self.sys.recycle(old);
-        if self.speed.is_some() || !self.turn_warned {
+        if self.speed.is_some() || !self.turn_warned || !self.undamped_warned {
             let speed = self.held_speed(&self.state);
             if self.speed.is_some() {
                 self.check_speed(speed);
             }
             if !self.turn_warned && let Some(note) = step_turn::note(&self.cfg, speed) {
                 self.turn_warned = true;
+                self.messages.push(format!("warning: {note}"));
+            }
+            if !self.undamped_warned && let Some(note) = undamped::note(&self.cfg, speed) {
+                self.undamped_warned = true;
                 self.messages.push(format!("warning: {note}"));
             }
         }
@@ -844,7 +852,7 @@ impl Scene {
 
     /// What of the scene changes as it runs (`Snapshot`).
     pub fn snapshot(&self) -> Snapshot {
-        Snapshot { build: self.build, state: self.state.clone(), speed: self.speed.as_ref().map(|w| w.learnt()), turn_warned: self.turn_warned }
+        Snapshot { build: self.build, state: self.state.clone(), speed: self.speed.as_ref().map(|w| w.learnt()), turn_warned: self.turn_warned, undamped_warned: self.undamped_warned }
     }
 
     /// Whether `s` was taken of this scene or of a copy of it, so that `restore` puts it back
@@ -872,6 +880,7 @@ impl Scene {
             w.set_learnt(l);
         }
         self.turn_warned = s.turn_warned;
+        self.undamped_warned = s.undamped_warned;
         Ok(())
     }
 

@@ -110,3 +110,43 @@ fn the_undamped_step_holds_the_root_nodes_alternation() {
     eprintln!("edgewise amplitude: {early:.5e} m at 10-15 s, {late:.5e} m at 55-60 s");
     assert!(early > 0.3 && (late / early - 1.0).abs() < 0.02, "edgewise amplitude {early:.4e} m at 10-15 s, {late:.4e} m at 55-60 s");
 }
+
+#[test]
+fn an_undamped_turning_rotor_is_named() {
+    // Without numerical damping (or with generalized-α's little at ρ∞ > 0.9) a turning rotor's run
+    // grows slowly and fails after minutes (`scene::undamped`); the scene warns once the rotor passes 1.5 rad/s, and a failing step
+    // says so. The default model at a constant 12 rad/s from the start with the tip pulse at 1 s
+    // is a case that fails early (measured: Newton fails at 8.1 s).
+    let s = setup(SceneKind::FastRotation, Model::FixedFixed, Method::Newmark, 10.0);
+    let undamped = |m: &str| m.contains("without numerical damping") && m.contains("alpha >= 0.02") && m.contains("rho_inf <= 0.852");
+    let dt = 0.005;
+    let run = |cfg: SceneConfig, t_end: f64| {
+        let mut scene = Scene::new(&cfg).unwrap();
+        let (mut warnings, mut failure) = (Vec::new(), None);
+        for k in 1..=(t_end / dt).round() as usize {
+            let t = k as f64 * dt;
+            let f = if t > 1.0 + 1e-9 && t <= 1.05 + 1e-9 { 2000.0 } else { 0.0 };
+            let inputs = flexblade::scene::Inputs { f_ext: [f, 0.0, 0.0], rotor_speed_in: cfg.rotor_speed0, ..flexblade::scene::Inputs::default() };
+            let step = scene.advance(dt, &inputs);
+            warnings.extend(scene.take_messages().into_iter().filter(|m| m.starts_with("warning") && undamped(m)));
+            if let Err(e) = step {
+                failure = Some(e.to_string());
+                break;
+            }
+        }
+        (warnings, failure)
+    };
+    let fast = SceneConfig { dt, rotor_speed0: 12.0, ..s.cfg.clone() };
+    let (warnings, failure) = run(SceneConfig { alpha: 0.0, ..fast.clone() }, 10.0);
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(warnings[0].contains("12.000 rad/s"), "{}", warnings[0]);
+    let failure = failure.expect("the undamped default model at 12 rad/s was measured to fail at 8.1 s");
+    assert!(failure.contains("Newton") && undamped(&failure), "{failure}");
+    // Generalized-α above ρ∞ = 0.9 is warned (0.96 failed after 240 s), 0.852 not; nor α = 0.02, nor
+    // a slow rotor.
+    let ga = |rho_inf: f64| SceneConfig { integrator: flexblade::scene::Integrator::GeneralizedAlpha, rho_inf, ..fast.clone() };
+    assert_eq!(run(ga(0.96), 0.1).0.len(), 1);
+    assert!(run(ga(0.852), 0.1).0.is_empty());
+    assert!(run(SceneConfig { alpha: 0.02, ..fast.clone() }, 0.1).0.is_empty());
+    assert!(run(SceneConfig { alpha: 0.0, rotor_speed0: 1.0, ..fast }, 0.1).0.is_empty());
+}

@@ -62,6 +62,8 @@ pub enum Method {
     GeneralizedAlpha,
     /// The paper's Newmark at α = `LOW_ALPHA` (`whole_matrix` only).
     NewmarkLowAlpha,
+    /// The trapezoidal rule, Newmark at α = 0 (`whole_matrix`'s fast rotation only).
+    NewmarkUndamped,
 }
 
 /// A scene: its configuration, its communication step and end, and its inputs at the end of each step.
@@ -120,6 +122,7 @@ pub fn setup(scene: SceneKind, model: Model, method: Method, fast_end: f64) -> S
     let cfg = match method {
         Method::Newmark => cfg,
         Method::NewmarkLowAlpha => SceneConfig { alpha: LOW_ALPHA, ..cfg },
+        Method::NewmarkUndamped => SceneConfig { alpha: 0.0, ..cfg },
         Method::GeneralizedAlpha => {
             let rho_inf = if scene == SceneKind::FreeVibration { 0.9 } else { 0.852 };
             SceneConfig { integrator: Integrator::GeneralizedAlpha, rho_inf, ..cfg }
@@ -388,9 +391,9 @@ fn free_spin_row() {
     check_row(SceneKind::FreeSpin);
 }
 
-/// The whole matrix: the fast rotation to the 40 s, and the paper's Newmark at α = 0.05 as a
-/// third integrator (`cargo test --profile fasttest --test solver whole_matrix -- --ignored`, which
-/// `examples/study.sh` runs).
+/// The whole matrix: the fast rotation to the 40 s, the paper's Newmark at α = 0.05 as a
+/// third integrator and, on the fast rotation, at α = 0 as a fourth (`cargo test --profile fasttest
+/// --test solver whole_matrix -- --ignored`, which `examples/study.sh` runs).
 #[test]
 #[ignore]
 fn whole_matrix() {
@@ -401,6 +404,13 @@ fn whole_matrix() {
         lines.extend(l);
         failures.extend(f);
     }
-    report(&lines, &failures, SCENES.len() * MODELS.len() * methods.len());
+    // The fast rotation at α = 0 too: the 40 s run on every model since the frames take their
+    // velocities and twist rate as step means (before, the full model failed at 37.6 s and the
+    // default at 34.6 s); longer runs still grow (`scene::undamped`).
+    let (l, f) = row(SceneKind::FastRotation, 40.0, &[Method::NewmarkUndamped]);
+    lines.extend(l);
+    failures.extend(f);
+    report(&lines, &failures, (SCENES.len() * methods.len() + 1) * MODELS.len());
 }
+
 

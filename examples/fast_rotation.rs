@@ -6,7 +6,7 @@
 //! `cargo run --release --example fast_rotation -- [key=value ...]`
 //! Keys: dt, alpha, integrator (0/1), rho_inf, reduction, substructures, elements, t_end, ramp,
 //! pulse, omega, trace (print the tip every so many s), update_frames (0/1), frame_update_tol,
-//! geometric_stiffness (0/1).
+//! geometric_stiffness (0/1), steady_start (0/1; with ramp=0).
 
 use flexblade::beam::UniformBlade;
 use flexblade::scene::{BladeSource, Inputs, Integrator, Reduction, RootJoint, Scene, SceneConfig};
@@ -39,6 +39,7 @@ fn main() {
             "elements" => cfg.elements = f() as usize,
             "update_frames" => cfg.update_frames = f() != 0.0,
             "frame_update_tol" => cfg.frame_update_tol = f(),
+            "steady_start" => cfg.steady_start = f() != 0.0,
             "geometric_stiffness" => cfg.geometric_stiffness = f() != 0.0,
             "t_end" => t_end = f(),
             "ramp" => ramp = f(),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{87eca997-2adc-cb3e-bf1b-4ca14f6718d3}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.2.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="flexblade" guid="{19ec873d-7465-d090-29a9-1313f04f9865}" description="Flexible wind-turbine blade (Holm-Jorgensen &amp; Nielsen CMS multibody method), nonlinear Newmark integration with moving frames; the Section 5 scene is the default" version="0.2.0" generationTool="flexblade fmu-build" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="flexblade" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -2641,6 +2641,9 @@
     </ScalarVariable>
     <ScalarVariable name="station[32].omega3" valueReference="864" description="Angular velocity of load station 32, fixed-frame x3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="steady_start" valueReference="865" description="Start from the blade&apos;s steady state at rotor_speed0 and the initial inputs (deflected by the centrifugal load, gravity as it points at t = 0 and the initial loads, at rest in its frames) instead of undeformed, so that a run started at speed is not jolted by its own centrifugal load (issue 18&apos;s blade at 12 rad/s rang 0.30 m axially and 0.43 m edgewise from an undeformed start). Root joints 2 and 3 only: a hinge has no steady state under a torque" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

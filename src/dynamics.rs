@@ -43,6 +43,9 @@ pub struct Settings {
     /// Station loads are along the stations' deformed blade frames (follower loads), not fixed
     /// components (`station`).
     pub station_loads_follow: bool,
+    /// Start from the blade's steady state in its frames, z̈ = ż = 0 (`System::steady_state`), not
+    /// undeformed.
+    pub steady_start: bool,
 }
 
 /// A force applied at a fixed material point of one body.
@@ -354,6 +357,9 @@ impl State {
 }
 
 /// The rotation rows (φ1, φ2, φ3) of body 0's root observer gathered by coordinate, sorted: the
+/// Newton iterations of `System::steady_state`.
+const STEADY_ITERATIONS: usize = 30;
+
 /// coordinates a hub inertia acts on.
 fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
     let o = &model.bodies[0].node_a;
@@ -1003,6 +1009,9 @@ impl System {
         s.zdd.iter_mut().for_each(|v| *v = 0.0);
         s.lam.iter_mut().for_each(|v| *v = 0.0);
         s.lam_out.clear();
+        if self.settings.steady_start {
+            self.steady_state(s, inputs)?;
+        }
         // An undeformed blade at rest is aligned with its frames by construction; the update would
         // only add round-off to z (and an initial pitch or hub pose needs z exactly zero).
         let deformed = s.z.iter().chain(s.zd.iter()).any(|v| *v != 0.0);
@@ -1043,6 +1052,46 @@ impl System {
         s.power_ext = pe;
         s.power_damp = pd;
         Ok(())
+    }
+
+    /// The blade's steady state in its frames at the initial instant: z such that ż = z̈ = 0 holds
+    /// the equations of motion (Eq. 15) under the frames' rigid motion (the spin's centrifugal load
+    /// and softening, Kg) and the initial loads (gravity as it points at t = 0), by Newton's method
+    /// on the static residual with the frames following the deflection.
+    ///
+    /// Started undeformed at speed, a blade is jolted by its centrifugal load: issue 18's blade at
+    /// 12 rad/s stretches by 0.30 m at its axial frequency (157 rad/s) and rings edgewise by 0.43 m,
+    /// neither damped at α = 0 (on 2 x 10 substructures that ringing doubled within 2 s and Newton
+    /// failed at 11.1 s; generalized-α at ρ∞ = 0.852 doubled it too).
+    fn steady_state(&mut self, s: &mut State, inputs: &StepInputs) -> Result<(), SolverError> {
+        let nd = self.model.n_dof();
+        s.zd.iter_mut().for_each(|v| *v = 0.0);
+        let tol = self.settings.newton_tol * self.settings.length;
+        let mut change = f64::INFINITY;
+        for _ in 0..STEADY_ITERATIONS {
+            self.form_matrices(&s.frames);
+            self.residual(s, inputs, (0.0, 0.0, 1.0), true);
+            self.factorize()?;
+            let x = self.solve()?;
+            for (z, d) in s.z.iter_mut().zip(&x[..nd]) {
+                *z += d;
+            }
+            for (l, d) in s.lam.iter_mut().zip(&x[nd..]) {
+                *l += d;
+            }
+            change = dot(&x[..nd], &x[..nd]).sqrt();
+            self.give_back(x);
+            if self.settings.update_frames {
+                for k in 0..self.model.bodies.len() {
+                    let spin = self.root_spin(s);
+                    self.update_frame(k, s, FrameRates::Steady, &spin);
+                }
+            }
+            if change <= tol {
+                return Ok(());
+            }
+        }
+        Err(SolverError::Step { time: s.t, reason: format!("the steady start (steady_start) did not converge in {STEADY_ITERATIONS} Newton iterations (last change {change:.3e} against {tol:.3e}): the initial loads deflect the blade beyond what its substructures hold; use more substructures, or start undeformed") })
     }
 
     /// One position-only Newton correction of the constraints with the last factorization of

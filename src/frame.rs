@@ -201,6 +201,10 @@ pub enum FrameRates {
     /// a_c and α carried over from the frame being updated (α in the new frame's components): for
     /// aligning the frames with an initial state, whose accelerations are solved for afterwards.
     Held,
+    /// a_c node A's acceleration (Eq. 43), α carried over: for a steady initial state, whose nodes
+    /// are at rest in their frames, so that an outer frame's origin takes the centripetal
+    /// acceleration of where the deflection moved it.
+    Steady,
 }
 
 impl Frame {
@@ -365,6 +369,7 @@ impl Frame {
                 Frame { xc, vc, ac, r, omega, alpha }
             }
             FrameRates::Held => Frame { xc, vc, ac: self.ac, r, omega, alpha: al_old },
+            FrameRates::Steady => Frame { xc, vc, ac, r, omega, alpha: al_old },
         }
     }
 }

@@ -506,8 +506,16 @@ const fn join<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
     out
 }
 
-const PARTS: &[&[Variable]] = &[BASE, &stations::PARAMS, &stations::FORCES, &stations::MOMENT_INPUTS, &stations::MOTION_OUTPUTS];
-const COUNT: usize = BASE.len() + stations::PARAMS.len() + stations::FORCES.len() + stations::MOMENT_INPUTS.len() + stations::MOTION_OUTPUTS.len();
+/// Value reference of the first variable added after the coupling interface's.
+const LATER_FIRST: u32 = (BASE.len() + stations::PARAMS.len() + stations::FORCES.len() + stations::MOMENT_INPUTS.len() + stations::MOTION_OUTPUTS.len()) as u32;
+
+/// Variables added since the coupling interface, in the order they were added.
+const LATER: [Variable; 1] = [
+    var("steady_start", LATER_FIRST, NONE, Range::ANY, "Start from the blade's steady state at rotor_speed0 and the initial inputs (deflected by the centrifugal load, gravity as it points at t = 0 and the initial loads, at rest in its frames) instead of undeformed, so that a run started at speed is not jolted by its own centrifugal load (issue 18's blade at 12 rad/s rang 0.30 m axially and 0.43 m edgewise from an undeformed start). Root joints 2 and 3 only: a hinge has no steady state under a torque", boolean!(cfg.steady_start)),
+];
+
+const PARTS: &[&[Variable]] = &[BASE, &stations::PARAMS, &stations::FORCES, &stations::MOMENT_INPUTS, &stations::MOTION_OUTPUTS, &LATER];
+const COUNT: usize = LATER_FIRST as usize + LATER.len();
 const ALL: [Variable; COUNT] = join::<COUNT>(PARTS);
 
 /// Every FMU variable, in value-reference order (= ModelVariables order).

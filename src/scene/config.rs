@@ -165,6 +165,10 @@ pub struct SceneConfig {
     pub geometric_stiffness: bool,
     /// Initial rotor speed about x̄1, rad/s. (default: 0)
     pub rotor_speed0: f64,
+    /// Start from the blade's steady state at `rotor_speed0` and the initial loads (deflected, at rest
+    /// in its frames) instead of undeformed; root joints 2 and 3 only (a hinge has no steady state
+    /// under a torque). (default: false)
+    pub steady_start: bool,
     /// Model of every substructure. (default: Craig-Bampton fixed-fixed, the paper's 33-DOF model,
     /// the cheapest that follows the full FE model of Section 5 within 0.1 %; `full_fe()` for 132 DOF)
     pub reduction: Reduction,
@@ -240,6 +244,7 @@ impl Default for SceneConfig {
             frame_update_tol: 0.0,
             geometric_stiffness: true,
             rotor_speed0: 0.0,
+            steady_start: false,
             azimuth0: 0.0,
             reduction: Reduction::FixedFixed,
             paper_frame_rates: false,
@@ -269,6 +274,9 @@ impl SceneConfig {
         }
         if self.elements < 1 {
             return Err(SolverError::param("elements", "must be at least 1 per substructure"));
+        }
+        if self.steady_start && self.root_joint == RootJoint::Hinge {
+            return Err(SolverError::param("steady_start", "needs root_joint 2 (clamped) or 3 (prescribed rotor speed): a hinge has no steady state under a torque; start undeformed, or prescribe the speed".to_string()));
         }
         if !(self.frame_gap_tol > 0.0 && self.frame_gap_tol < 1.0) {
             return Err(SolverError::param("frame_gap_tol", format!("{} is outside (0, 1)", self.frame_gap_tol)));

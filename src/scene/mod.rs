@@ -269,6 +269,7 @@ impl Scene {
             // and into the motion (`tests/solver/root_loads.rs`); refactorized every step, 3e2 N.
             reuse_factorization: cfg.reuse_factorization && !newmark.is_trapezoidal(),
             station_loads_follow: cfg.station_load_frame == StationLoadFrame::Blade,
+            steady_start: cfg.steady_start,
         };
 
         // Initial frames: rigidly rotated by azimuth0 about x̄1 and coned by the precone about the

@@ -150,3 +150,41 @@ fn an_undamped_turning_rotor_is_named() {
     assert!(run(SceneConfig { alpha: 0.02, ..fast.clone() }, 0.1).0.is_empty());
     assert!(run(SceneConfig { alpha: 0.0, rotor_speed0: 1.0, ..fast }, 0.1).0.is_empty());
 }
+
+#[test]
+fn a_steady_start_holds_the_spinning_blade_still() {
+    // `steady_start`: issue 18's blade held at a constant 12 rad/s from its steady state. Its stretch
+    // is the spinning rod's, E A u'' + μ Ω² (r + u) = 0, u(0) = u'(L) = 0: u(L) = tan(kL)/k − L with
+    // k = Ω √(μ / E A) (0.1527 m; the FE model's within 0.1 %, measured 3e-6; the default model's
+    // within its 1 %). Started undeformed instead it rings
+    // axially by 0.30 m (peak to peak) and edgewise by 0.43 m, undamped at α = 0; from the steady
+    // state both stay below 1e-4 m over 3 s, on one substructure, 2 x 10 and the default model.
+    let (omega, dt, length) = (12.0, 0.005, 31.623);
+    let k = omega * (100.0_f64 / 1e9).sqrt();
+    let stretch = (k * length).tan() / k - length;
+    for (model, substructures, elements) in [(Model::Full, 1, 20), (Model::Full, 2, 10), (Model::FixedFixed, 2, 10)] {
+        let base = setup(SceneKind::FastRotation, model, Method::Newmark, 3.0).cfg;
+        let cfg = SceneConfig { dt, alpha: 0.0, substructures, elements, rotor_speed0: omega, steady_start: true, ..base };
+        let mut scene = Scene::new(&cfg).unwrap();
+        let radial = |sc: &Scene| {
+            let t = sc.loads_and_motion().tip;
+            (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt() - length
+        };
+        let at_start = radial(&scene);
+        // The default model's axial shape is its modes' (0.42 % measured): its 1 % accuracy.
+        let tol = if model == Model::Full { 1e-3 } else { 1e-2 };
+        assert!((at_start / stretch - 1.0).abs() < tol, "{model:?} {substructures} x {elements}: stretch {at_start:.6e} m against {stretch:.6e} m");
+        let (mut ring, mut edge) = (0.0_f64, 0.0_f64);
+        for _ in 0..(3.0 / dt) as usize {
+            scene.advance(dt, &flexblade::scene::Inputs { rotor_speed_in: omega, ..flexblade::scene::Inputs::default() }).unwrap();
+            ring = ring.max((radial(&scene) - at_start).abs());
+            edge = edge.max(scene.loads_and_motion().tip_edge.abs());
+        }
+        eprintln!("{model:?} {substructures} x {elements}: stretch {at_start:.6e} m (rod {stretch:.6e}), axial ringing {ring:.2e} m, edge {edge:.2e} m");
+        assert!(ring < 1e-4 && edge < 1e-4, "{model:?} {substructures} x {elements}: axial ringing {ring:.3e} m, edgewise {edge:.3e} m");
+    }
+    // A hinge has no steady state under a torque: refused, naming the parameter.
+    let hinge = SceneConfig { steady_start: true, root_joint: flexblade::scene::RootJoint::Hinge, ..SceneConfig::default() };
+    let e = Scene::new(&hinge).err().expect("a hinged steady start is refused").to_string();
+    assert!(e.contains("steady_start") && e.contains("hinge"), "{e}");
+}

@@ -1,12 +1,11 @@
 //! A long step at high rotor speed (`scene::step_turn`): issue 18's fast rotation (12 rad/s, the
-//! default model) at Δt = 0.04 s, 0.48 rad a step, grows an edgewise whirl with little numerical
-//! damping (Newmark α = 0.05); the scene warns as soon as the rotor turns more than 0.3 rad a step
-//! with such damping, or more than 0.5 rad with any, and a step that fails says why and what to
-//! change instead of a bare Newton failure. At Δt = 0.02 s (0.24 rad a step), and at 0.04 s with
-//! α = 0.08, it runs and says nothing.
+//! default model) holds with Newmark's α ≥ 0.01 up to 0.72 rad a step and grows slowly with
+//! generalized-α at ρ∞ > 0 from about 0.1 rad a step on several substructures; the scene warns once
+//! the rotor turns further a step than its damping was measured to hold, and a step that fails says
+//! why and what to change instead of a bare Newton failure.
 
 use super::robustness::{Method, Model, SceneKind, setup};
-use flexblade::scene::{Scene, SceneConfig};
+use flexblade::scene::{Integrator, Scene, SceneConfig};
 
 /// What a run of the fast rotation gives: the long-step warnings, the failure's message, and the tip
 /// deflections (flapwise, edgewise) at every communication point up to the end or the failure.
@@ -19,12 +18,17 @@ struct Run {
 /// Runs the fast rotation with `model` at `dt` (communication step `dt`) and Newmark's `alpha` to
 /// `t_end` or its failure.
 fn run(model: Model, dt: f64, alpha: f64, t_end: f64) -> Run {
+    run_with(model, dt, |c| SceneConfig { alpha, ..c }, t_end)
+}
+
+/// `run` with the configuration changed by `set`.
+fn run_with(model: Model, dt: f64, set: impl Fn(SceneConfig) -> SceneConfig, t_end: f64) -> Run {
     let s = setup(SceneKind::FastRotation, model, Method::Newmark, t_end);
-    let mut scene = Scene::new(&SceneConfig { dt, alpha, ..s.cfg }).unwrap();
+    let mut scene = Scene::new(&set(SceneConfig { dt, ..s.cfg.clone() })).unwrap();
     let mut r = Run { warnings: Vec::new(), failure: None, tips: Vec::new() };
     for k in 1..=(t_end / dt).round() as usize {
         let step = scene.advance(dt, &(s.inputs)(k as f64 * dt));
-        r.warnings.extend(scene.take_messages().into_iter().filter(|m| m.starts_with("warning: the rotor turns")));
+        r.warnings.extend(scene.take_messages().into_iter().filter(|m| m.starts_with("warning: the rotor turns") && m.contains("rad a step")));
         if let Err(e) = step {
             r.failure = Some(e.to_string());
             break;
@@ -37,21 +41,27 @@ fn run(model: Model, dt: f64, alpha: f64, t_end: f64) -> Run {
 
 #[test]
 fn a_long_step_at_high_speed_is_named() {
-    // α = 0.05 at 0.48 rad a step: warned once, with what to set instead. Measured: the run goes on
-    // with the whirl growing (2.3 m edgewise at 40 s); should it fail, the message names the turn.
-    let Run { warnings, failure, .. } = run(Model::FixedFixed, 0.04, 0.05, 30.0);
+    // Generalized-α at ρ∞ = 0.852 on 2 x 10 at 0.24 rad a step: warned once, with what to set
+    // instead. Measured: the run goes on with the edgewise vibration growing (by 37 % over 75 s).
+    let Run { warnings, failure, .. } = run_with(Model::FixedFixed, 0.02, |c| SceneConfig { integrator: Integrator::GeneralizedAlpha, rho_inf: 0.852, ..c }, 6.0);
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     let w = &warnings[0];
-    assert!(w.contains("0.48 rad a step") && w.contains("keep dt at most 0.24 rad over the highest rotor speed") && w.contains("alpha >= 0.08"), "{w}");
-    if let Some(e) = failure {
-        assert!(e.contains("Newton") && e.contains("rad a step"), "{e}");
-    }
+    assert!(w.contains("0.24 rad a step") && w.contains("beyond 0.1 rad a step generalized-alpha") && w.contains("keep dt at most 0.75 rad over the highest rotor speed") && w.contains("rho_inf = 0"), "{w}");
+    assert!(failure.is_none(), "{failure:?}");
     // 0.96 rad a step: warned whatever the damping (α = 0.3 whirls to 9 m edgewise there).
     let warnings = run(Model::FixedFixed, 0.08, 0.3, 6.0).warnings;
-    assert!(warnings.len() == 1 && warnings[0].contains("beyond 0.5 rad a step"), "{warnings:?}");
-    for (dt, alpha) in [(0.02, 0.08), (0.04, 0.08)] {
-        let Run { warnings, failure, .. } = run(Model::FixedFixed, dt, alpha, 30.0);
+    assert!(warnings.len() == 1 && warnings[0].contains("beyond 0.75 rad a step"), "{warnings:?}");
+    // α = 0 at 0.48 rad a step: warned (it failed at 33.8 s).
+    let warnings = run(Model::FixedFixed, 0.04, 0.0, 6.0).warnings;
+    assert!(warnings.len() == 1 && warnings[0].contains("steps without numerical damping were measured unstable"), "{warnings:?}");
+    // Newmark with little damping holds long steps since the frames' step means: silent, and the
+    // edgewise vibration that the spin-up leaves decays (the last 5 s below the 10-15 s window).
+    for (dt, alpha) in [(0.04, 0.01), (0.04, 0.05), (0.06, 0.05), (0.02, 0.08)] {
+        let Run { warnings, failure, tips } = run(Model::FixedFixed, dt, alpha, 30.0);
         assert!(warnings.is_empty() && failure.is_none(), "dt {dt}, alpha {alpha}: {warnings:?} {failure:?}");
+        let peak = |from: f64, to: f64| tips.iter().enumerate().filter(|(k, _)| ((k + 1) as f64 * dt) > from && ((k + 1) as f64 * dt) <= to).map(|(_, t)| t[1].abs()).fold(0.0, f64::max);
+        let (early, late) = (peak(10.0, 15.0), peak(25.0, 30.0));
+        assert!(late < early, "dt {dt}, alpha {alpha}: the edgewise vibration grew from {early:.3e} m (10-15 s) to {late:.3e} m (25-30 s)");
     }
 }
 

@@ -356,10 +356,10 @@ impl State {
     }
 }
 
-/// The rotation rows (φ1, φ2, φ3) of body 0's root observer gathered by coordinate, sorted: the
 /// Newton iterations of `System::steady_state`.
 const STEADY_ITERATIONS: usize = 30;
 
+/// The rotation rows (φ1, φ2, φ3) of body 0's root observer gathered by coordinate, sorted: the
 /// coordinates a hub inertia acts on.
 fn root_rotation_columns(model: &Model) -> Vec<(usize, Vector3<f64>)> {
     let o = &model.bodies[0].node_a;

@@ -71,7 +71,8 @@ fn main() {
         }
         let lm = s.loads_and_motion();
         if trace > 0.0 && (t / trace - (t / trace).round()).abs() < 1e-6 {
-            println!("t {t:.4} flap {:.5e} edge {:.5e} speed {:.6e} kinetic {:.6e} strain {:.6e}", lm.tip_flap, lm.tip_edge, lm.rotor_speed, lm.kinetic_energy, lm.strain_energy);
+            // `loads_and_motion` leaves the energies out (NaN); the rotor speed is the root node's.
+            println!("t {t:.4} flap {:.5e} edge {:.5e} speed {:.6e}", lm.tip_flap, lm.tip_edge, lm.rotor_speed);
         }
         if t > pulse {
             peak = peak.max(lm.tip_edge.abs());

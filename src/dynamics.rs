@@ -1016,10 +1016,7 @@ impl System {
         // only add round-off to z (and an initial pitch or hub pose needs z exactly zero).
         let deformed = s.z.iter().chain(s.zd.iter()).any(|v| *v != 0.0);
         if self.settings.update_frames && deformed {
-            for k in 0..self.model.bodies.len() {
-                let spin = self.root_spin(s);
-                self.update_frame(k, s, FrameRates::Held, &spin);
-            }
+            self.align_frames(s, FrameRates::Held);
             self.form_matrices(&s.frames);
             // ε M only fixes rigid motions K leaves free (a hinge); 1e-4 s⁻² is far below any mode.
             let coef = (1e-4, 0.0, 1.0);
@@ -1054,6 +1051,15 @@ impl System {
         Ok(())
     }
 
+    /// Updates every frame, inner to outer, from the state's nodes with `rates` (an initial state's
+    /// alignment, outside a step).
+    fn align_frames(&mut self, s: &mut State, rates: FrameRates) {
+        for k in 0..self.model.bodies.len() {
+            let spin = self.root_spin(s);
+            self.update_frame(k, s, rates, &spin);
+        }
+    }
+
     /// The blade's steady state in its frames at the initial instant: z such that ż = z̈ = 0 holds
     /// the equations of motion (Eq. 15) under the frames' rigid motion (the spin's centrifugal load
     /// and softening, Kg) and the initial loads (gravity as it points at t = 0), by Newton's method
@@ -1082,10 +1088,7 @@ impl System {
             change = dot(&x[..nd], &x[..nd]).sqrt();
             self.give_back(x);
             if self.settings.update_frames {
-                for k in 0..self.model.bodies.len() {
-                    let spin = self.root_spin(s);
-                    self.update_frame(k, s, FrameRates::Steady, &spin);
-                }
+                self.align_frames(s, FrameRates::Steady);
             }
             if change <= tol {
                 return Ok(());

@@ -91,15 +91,22 @@ fn frames_from_step_mean_velocities_hold_the_long_step() {
     }
 }
 
+/// The inputs at time t of the fast rotation held at `omega` from the start: the prescribed speed
+/// and the scene's 2 kN tip pulse, moved to 1 s.
+fn constant_speed(t: f64, omega: f64) -> flexblade::scene::Inputs {
+    let f = if t > 1.0 + 1e-9 && t <= 1.05 + 1e-9 { 2000.0 } else { 0.0 };
+    flexblade::scene::Inputs { f_ext: [f, 0.0, 0.0], rotor_speed_in: omega, ..flexblade::scene::Inputs::default() }
+}
+
 #[test]
 fn the_undamped_step_holds_the_root_nodes_alternation() {
     // Issue 18 at α = 0 (the trapezoidal rule): one substructure of 20 elements at a constant
     // 12 rad/s from the start (whose impulsive start leaves a 0.43 m edgewise vibration that nothing
-    // damps), the fast rotation's 2 kN tip pulse at 1 s, Δt = 5e-3 s. The frames' twist rate was read from the root node's angular velocity at
-    // the step's end, which carries the index-3 step's undamped alternation; that alternation grew
-    // from below 1e-6 rad/s at 40 s to 4 rad/s, and Newton failed at 54.5 s. From the step mean
-    // (`System::root_spin_mean`) it runs, and with nothing to damp it the edgewise amplitude holds:
-    // 55-60 s against 10-15 s within 2 % (measured 0.2 %; 0.7 % by 200 s).
+    // damps), the fast rotation's 2 kN tip pulse at 1 s, Δt = 5e-3 s. The frames' twist rate was
+    // read from the root node's angular velocity at the step's end, which carries the index-3 step's
+    // undamped alternation; that alternation grew until Newton failed (at 44.7 s in this run). From
+    // the step mean (`System::root_spin_mean`) it runs, and with nothing to damp it the edgewise
+    // amplitude holds: 55-60 s against 10-15 s within 2 % (measured 0.6 %).
     let s = setup(SceneKind::FastRotation, Model::Full, Method::Newmark, 60.0);
     let dt = 0.005;
     let cfg = SceneConfig { dt, alpha: 0.0, substructures: 1, elements: 20, rotor_speed0: 12.0, ..s.cfg };
@@ -107,9 +114,7 @@ fn the_undamped_step_holds_the_root_nodes_alternation() {
     let (mut early, mut late) = (0.0_f64, 0.0_f64);
     for k in 1..=(60.0 / dt).round() as usize {
         let t = k as f64 * dt;
-        let f = if t > 1.0 + 1e-9 && t <= 1.05 + 1e-9 { 2000.0 } else { 0.0 };
-        let inputs = flexblade::scene::Inputs { f_ext: [f, 0.0, 0.0], rotor_speed_in: 12.0, ..flexblade::scene::Inputs::default() };
-        scene.advance(dt, &inputs).unwrap_or_else(|e| panic!("t = {t:.3} s: {e}"));
+        scene.advance(dt, &constant_speed(t, 12.0)).unwrap_or_else(|e| panic!("t = {t:.3} s: {e}"));
         let edge = scene.loads_and_motion().tip_edge.abs();
         if (10.0..15.0).contains(&t) {
             early = early.max(edge);
@@ -124,8 +129,8 @@ fn the_undamped_step_holds_the_root_nodes_alternation() {
 #[test]
 fn an_undamped_turning_rotor_is_named() {
     // Without numerical damping (or with generalized-α's little at ρ∞ > 0.9) a turning rotor's run
-    // grows slowly and fails after minutes (`scene::undamped`); the scene warns once the rotor passes 1.5 rad/s, and a failing step
-    // says so. The default model at a constant 12 rad/s from the start with the tip pulse at 1 s
+    // grows slowly and fails after minutes (`scene::undamped`); the scene warns once the rotor
+    // passes 1.5 rad/s, and a failing step says so. The default model at a constant 12 rad/s from the start with the tip pulse at 1 s
     // is a case that fails early (measured: Newton fails at 8.1 s).
     let s = setup(SceneKind::FastRotation, Model::FixedFixed, Method::Newmark, 10.0);
     let undamped = |m: &str| m.contains("without numerical damping") && m.contains("alpha >= 0.02") && m.contains("rho_inf <= 0.852");
@@ -135,9 +140,7 @@ fn an_undamped_turning_rotor_is_named() {
         let (mut warnings, mut failure) = (Vec::new(), None);
         for k in 1..=(t_end / dt).round() as usize {
             let t = k as f64 * dt;
-            let f = if t > 1.0 + 1e-9 && t <= 1.05 + 1e-9 { 2000.0 } else { 0.0 };
-            let inputs = flexblade::scene::Inputs { f_ext: [f, 0.0, 0.0], rotor_speed_in: cfg.rotor_speed0, ..flexblade::scene::Inputs::default() };
-            let step = scene.advance(dt, &inputs);
+            let step = scene.advance(dt, &constant_speed(t, cfg.rotor_speed0));
             warnings.extend(scene.take_messages().into_iter().filter(|m| m.starts_with("warning") && undamped(m)));
             if let Err(e) = step {
                 failure = Some(e.to_string());
@@ -166,9 +169,9 @@ fn a_steady_start_holds_the_spinning_blade_still() {
     // `steady_start`: issue 18's blade held at a constant 12 rad/s from its steady state. Its stretch
     // is the spinning rod's, E A u'' + μ Ω² (r + u) = 0, u(0) = u'(L) = 0: u(L) = tan(kL)/k − L with
     // k = Ω √(μ / E A) (0.1527 m; the FE model's within 0.1 %, measured 3e-6; the default model's
-    // within its 1 %). Started undeformed instead it rings
-    // axially by 0.30 m (peak to peak) and edgewise by 0.43 m, undamped at α = 0; from the steady
-    // state both stay below 1e-4 m over 3 s, on one substructure, 2 x 10 and the default model.
+    // within its 1 %). Started undeformed instead it rings axially by 0.30 m (peak to peak) and
+    // edgewise by 0.43 m, undamped at α = 0; from the steady state both stay below 1e-4 m over 3 s,
+    // on one substructure, 2 x 10 and the default model.
     let (omega, dt, length) = (12.0, 0.005, 31.623);
     let k = omega * (100.0_f64 / 1e9).sqrt();
     let stretch = (k * length).tan() / k - length;
